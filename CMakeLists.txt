@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.22)
+# C is enabled because Debian's PCL config pulls in VTK, whose MPI dependency needs MPI::MPI_C.
+project(scanforge C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+add_compile_options(-Wall -Wextra -Werror -Wno-unused-parameter)
+
+find_package(Threads REQUIRED)
+find_package(absl CONFIG REQUIRED)
+find_package(Protobuf REQUIRED)
+find_package(gRPC CONFIG REQUIRED)
+find_package(RocksDB CONFIG REQUIRED)
+find_package(spdlog CONFIG REQUIRED)
+find_package(OpenSSL REQUIRED)
+find_package(GTest CONFIG REQUIRED)
+find_package(benchmark CONFIG REQUIRED)
+
+enable_testing()
+
+# Generated code is compiled as system headers so its warnings do not fail our build.
+include_directories(${CMAKE_SOURCE_DIR})
+
+add_subdirectory(proto)
+add_subdirectory(common)
+add_subdirectory(gateway)
+add_subdirectory(worker)
+add_subdirectory(services)
+add_subdirectory(tools)
+add_subdirectory(tests)
+add_subdirectory(bench)

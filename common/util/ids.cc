@@ -1,0 +1,20 @@
+#include "common/util/ids.h"
+
+#include "absl/random/random.h"
+#include "absl/strings/str_format.h"
+#include "absl/synchronization/mutex.h"
+
+namespace scanforge {
+
+std::string NewSortableId(absl::string_view prefix, int64_t now_ms) {
+  static absl::Mutex mu(absl::kConstInit);
+  static absl::BitGen* gen = new absl::BitGen();
+  uint32_t random;
+  {
+    absl::MutexLock lock(&mu);
+    random = absl::Uniform<uint32_t>(*gen);
+  }
+  return absl::StrFormat("%s%012x%08x", prefix, now_ms, random);
+}
+
+}  // namespace scanforge

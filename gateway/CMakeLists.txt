@@ -1,0 +1,16 @@
+add_library(scanforge_gateway STATIC
+  data_service.cc
+  gateway.cc
+  gateway_flags.cc
+  job_queue.cc
+  job_service.cc
+  store_service.cc
+  watch_hub.cc
+  worker_service.cc
+)
+target_link_libraries(scanforge_gateway PUBLIC
+  scanforge_store scanforge_rpc spdlog::spdlog gRPC::grpc++_reflection
+  absl::flat_hash_map absl::flags)
+
+add_executable(scanforge-gateway main.cc)
+target_link_libraries(scanforge-gateway PRIVATE scanforge_gateway absl::flags)
