@@ -18,6 +18,16 @@ grpc::Status WorkerServiceImpl::Lease(grpc::ServerContext* context, const v1::Le
   absl::StatusOr<std::optional<v1::Job>> job =
       queue_->Lease(request->worker_id(), kinds, std::max(wait, absl::ZeroDuration()));
   if (!job.ok()) return ToGrpcStatus(job.status());
+  if (job->has_value() && context->IsCancelled()) {
+    // The worker went away during its long poll; hand the job straight back rather than let
+    // it wait out a lease nobody holds.
+    v1::FailRequest release;
+    release.set_job_id((*job)->id());
+    release.set_lease_epoch((*job)->lease_epoch());
+    release.set_error("worker disconnected before the lease reached it");
+    release.set_release(true);
+    return ToGrpcStatus(queue_->Fail(release));
+  }
   if (job->has_value()) {
     response->set_granted(true);
     *response->mutable_job() = **job;

@@ -8,3 +8,22 @@ add_executable(unit_tests
 )
 target_link_libraries(unit_tests PRIVATE scanforge_gateway GTest::gtest_main)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(test_worker integration/test_worker_main.cc)
+target_link_libraries(test_worker PRIVATE scanforge_worker)
+
+add_executable(integration_tests
+  integration/access_integration_test.cc
+  integration/cluster.cc
+  integration/jobs_integration_test.cc
+)
+target_link_libraries(integration_tests PRIVATE scanforge_rpc scanforge_proto GTest::gtest_main)
+target_compile_definitions(integration_tests PRIVATE
+  SCANFORGE_GATEWAY_BIN="$<TARGET_FILE:scanforge-gateway>"
+  SCANFORGE_WORKER_BIN="$<TARGET_FILE:scanforge-worker>"
+  TEST_WORKER_BIN="$<TARGET_FILE:test_worker>")
+add_dependencies(integration_tests scanforge-gateway scanforge-worker test_worker)
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+add_test(NAME deploy.compose_config
+  COMMAND bash ${CMAKE_SOURCE_DIR}/tests/deploy/compose_config_test.sh ${CMAKE_SOURCE_DIR})
