@@ -9,7 +9,7 @@ packages=(
   libabsl-dev libeigen3-dev librocksdb-dev libspdlog-dev libfmt-dev libzstd-dev libssl-dev
   zlib1g-dev libgtest-dev libgmock-dev libbenchmark-dev
   libpcl-dev libopencv-dev libembree-dev
-  docker-compose python3-grpcio
+  docker-compose python3-grpcio python3-yaml
 )
 
 missing=()
