@@ -27,3 +27,8 @@ gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1
 
 add_test(NAME deploy.compose_config
   COMMAND bash ${CMAKE_SOURCE_DIR}/tests/deploy/compose_config_test.sh ${CMAKE_SOURCE_DIR})
+
+add_test(NAME integration.python_grpcio_client
+  # Debian's interpreter: python3-grpcio is installed for it, whatever python3 PATH finds.
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/python_client_test.py
+          $<TARGET_FILE:scanforge-gateway>)
