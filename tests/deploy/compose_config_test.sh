@@ -72,7 +72,8 @@ if [ -f "$tokens" ] && [ -f "$worker_token" ]; then
   fi
 fi
 
-if python3 -c 'import yaml' >/dev/null 2>&1; then
+PY=/usr/bin/python3  # Debian's interpreter, where python3-yaml is installed
+if "$PY" -c 'import yaml' >/dev/null 2>&1; then
   shopt -s nullglob
   files=(deploy/k8s/*.yaml deploy/k8s/*.yml)
   if [ ${#files[@]} -eq 0 ]; then
@@ -80,7 +81,7 @@ if python3 -c 'import yaml' >/dev/null 2>&1; then
     failed=1
   fi
   for f in "${files[@]}"; do
-    if python3 -c 'import yaml,sys; list(yaml.safe_load_all(open(sys.argv[1])))' "$f"; then
+    if "$PY" -c 'import yaml,sys; list(yaml.safe_load_all(open(sys.argv[1])))' "$f"; then
       echo "ok: $f parses"
     else
       echo "FAIL: $f does not parse" >&2
