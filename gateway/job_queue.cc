@@ -64,7 +64,7 @@ absl::Status JobQueue::Recover() {
       .PermitUncheckedError();
   std::vector<std::string> ids;
   absl::Status status =
-      database_->Scan(Column::kQueue, "", "", [&ids](absl::string_view key, absl::string_view) {
+      database_->Scan(Column::kQueue, "j", "k", [&ids](absl::string_view key, absl::string_view) {
         ids.emplace_back(key);
         return true;
       });
