@@ -1,4 +1,5 @@
 add_library(scanforge_util STATIC
+  util/atomic_file.cc
   util/clock.cc
   util/file.cc
   util/ids.cc

@@ -510,6 +510,7 @@ absl::Status JobQueue::Complete(const v1::CompleteRequest& request) {
     }
   }
   job.set_state(v1::SUCCEEDED);
+  job.mutable_progress()->set_fraction(1.0);
   job.set_finished_ms(clock_->NowMs());
   job.set_lease_deadline_ms(0);
   job.clear_error();

@@ -1,7 +1,7 @@
 // scanforge-gateway: the public endpoint, job queue and RocksDB store.
-#include <cstdio>
-
 #include "absl/flags/flag.h"
+#include "absl/strings/str_cat.h"
+#include "common/util/atomic_file.h"
 #include "common/util/flags.h"
 #include "common/util/signals.h"
 #include "gateway/gateway_flags.h"
@@ -23,12 +23,10 @@ int main(int argc, char** argv) {
     return 1;
   }
   if (const std::string port_file = absl::GetFlag(FLAGS_port_file); !port_file.empty()) {
-    // Written whole then renamed, so a reader never sees a partial number.
-    const std::string partial = port_file + ".partial";
-    FILE* f = std::fopen(partial.c_str(), "w");
-    if (f == nullptr || std::fprintf(f, "%d\n", (*gateway)->port()) < 0 || std::fclose(f) != 0 ||
-        std::rename(partial.c_str(), port_file.c_str()) != 0) {
-      spdlog::critical("cannot write {}", port_file);
+    absl::Status written =
+        scanforge::WriteFileAtomically(port_file, absl::StrCat((*gateway)->port(), "\n"), 0644);
+    if (!written.ok()) {
+      spdlog::critical("{}", written.ToString());
       return 1;
     }
   }

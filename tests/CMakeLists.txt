@@ -32,3 +32,9 @@ add_test(NAME integration.python_grpcio_client
   # Debian's interpreter: python3-grpcio is installed for it, whatever python3 PATH finds.
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/integration/python_client_test.py
           $<TARGET_FILE:scanforge-gateway>)
+
+# `make demo` end to end, in a directory of its own.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/demo-test)
+add_test(NAME demo COMMAND bash ${CMAKE_SOURCE_DIR}/tools/demo.sh ${CMAKE_BINARY_DIR}
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/demo-test)
+set_tests_properties(demo PROPERTIES TIMEOUT 300)

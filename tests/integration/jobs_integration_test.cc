@@ -149,7 +149,7 @@ TEST(JobsIntegrationTest, DependenciesRunInOrderAndFailuresPropagate) {
 
 TEST(JobsIntegrationTest, TransientFailuresAreRetriedUntilMaxAttempts) {
   Cluster cluster;
-  cluster.StartGateway({"--backoff_ms=50", "--max_attempts=3"});
+  cluster.StartGateway({"--backoff_ms=50", "--default_max_attempts=3"});
   cluster.StartWorker("w1");
   v1::Job job = cluster.Submit("test.fail", R"({"retryable": 1})");
   v1::Job done = cluster.WaitFor(job.id(), IsDone);

@@ -1,0 +1,120 @@
+// `scanforge jobs [JOB_ID]`: a table of jobs, newest first, or one job in full as JSON.
+#include <cstdio>
+#include <memory>
+
+#include "absl/flags/flag.h"
+#include "absl/strings/ascii.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_split.h"
+#include "absl/time/clock.h"
+#include "scanforge/v1/jobs.grpc.pb.h"
+#include "tools/cli/command.h"
+#include "tools/cli/commands.h"
+#include "tools/cli/connection.h"
+#include "tools/cli/job_flags.h"
+#include "tools/cli/job_format.h"
+#include "tools/cli/table.h"
+
+ABSL_FLAG(std::string, state, "",
+          "Only jobs in these states, comma-separated (e.g. QUEUED,RUNNING).");
+ABSL_FLAG(int32_t, limit, 50, "List at most this many jobs; 0: all.");
+
+namespace scanforge::cli {
+namespace {
+
+constexpr char kCommand[] = "jobs";
+constexpr size_t kErrorWidth = 48;
+constexpr int kMaxPageSize = 1000;
+
+absl::StatusOr<std::vector<v1::JobState>> ParseStates(const std::string& list) {
+  std::vector<v1::JobState> states;
+  for (absl::string_view name : absl::StrSplit(list, ',', absl::SkipWhitespace())) {
+    v1::JobState state;
+    if (!v1::JobState_Parse(absl::AsciiStrToUpper(absl::StripAsciiWhitespace(name)), &state) ||
+        state == v1::JOB_STATE_UNSPECIFIED) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("--state: unknown state '", std::string(name),
+                       "' (one of QUEUED, RUNNING, SUCCEEDED, FAILED, CANCELLED)"));
+    }
+    states.push_back(state);
+  }
+  return states;
+}
+
+std::string Truncate(const std::string& text, size_t width) {
+  std::string line = text.substr(0, text.find('\n'));
+  if (line.size() <= width) return line;
+  return absl::StrCat(line.substr(0, width - 3), "...");
+}
+
+int ShowJob(const Connection& connection, const std::string& id) {
+  std::unique_ptr<v1::JobService::Stub> stub = v1::JobService::NewStub(connection.channel());
+  grpc::ClientContext context;
+  connection.PrepareUnary(&context);
+  v1::GetJobRequest request;
+  request.set_id(id);
+  v1::Job job;
+  if (absl::Status s = connection.Check(stub->Get(&context, request, &job)); !s.ok()) {
+    return Fail(kCommand, s);
+  }
+  absl::StatusOr<std::string> json = JobToJson(job);
+  if (!json.ok()) return Fail(kCommand, json.status());
+  std::fputs(json->c_str(), stdout);
+  return 0;
+}
+
+int ListJobs(const Connection& connection, v1::ListJobsRequest request, int limit) {
+  std::unique_ptr<v1::JobService::Stub> stub = v1::JobService::NewStub(connection.channel());
+  const int64_t now_ms = absl::ToUnixMillis(absl::Now());
+  Table table({"ID", "KIND", "STATE", "ATTEMPT", "PROGRESS", "AGE", "ERROR"});
+  int listed = 0;
+  do {
+    request.set_page_size(limit == 0 ? kMaxPageSize : std::min(limit - listed, kMaxPageSize));
+    grpc::ClientContext context;
+    connection.PrepareUnary(&context);
+    v1::ListJobsResponse response;
+    if (absl::Status s = connection.Check(stub->List(&context, request, &response)); !s.ok()) {
+      return Fail(kCommand, s);
+    }
+    for (const v1::Job& job : response.jobs()) {
+      table.AddRow({job.id(), job.kind(), StateName(job.state()),
+                    absl::StrCat(job.attempt(), "/", job.max_attempts()),
+                    // A finished job keeps its last report, which would read as unfinished.
+                    job.state() == v1::RUNNING ? ProgressText(job.progress()) : "",
+                    AgeText(job.created_ms(), now_ms), Truncate(job.error(), kErrorWidth)});
+      ++listed;
+    }
+    request.set_page_token(response.next_page_token());
+  } while (!request.page_token().empty() && (limit == 0 || listed < limit));
+  std::fputs(table.Render().c_str(), stdout);
+  return 0;
+}
+
+}  // namespace
+
+int RunJobsCommand(int argc, char** argv) {
+  const std::vector<std::string> args =
+      ParseCommandLine(argc, argv,
+                       {.name = kCommand,
+                        .summary = "lists jobs, newest first, or shows one job as JSON.",
+                        .usage = "[--state=S,...] [--kind=KIND] [--survey=ID] [--limit=N]\n"
+                                 "       scanforge jobs JOB_ID",
+                        .flag_files = {"tools/cli/jobs_command.cc", "tools/cli/job_flags.cc",
+                                       "rpc/client_flags.cc"}});
+  if (args.size() > 1) return UsageError(kCommand, "at most one job id");
+  const int limit = absl::GetFlag(FLAGS_limit);
+  if (limit < 0) return UsageError(kCommand, "--limit: 0 or more");
+  v1::ListJobsRequest request;
+  absl::StatusOr<std::vector<v1::JobState>> states = ParseStates(absl::GetFlag(FLAGS_state));
+  if (!states.ok()) return UsageError(kCommand, states.status().message());
+  for (v1::JobState state : *states) request.add_states(state);
+  request.set_kind(absl::GetFlag(FLAGS_kind));
+  request.set_survey_id(absl::GetFlag(FLAGS_survey));
+
+  absl::StatusOr<Connection> connection = Connection::FromFlags();
+  if (!connection.ok()) return Fail(kCommand, connection.status());
+  if (args.size() == 1) return ShowJob(*connection, args[0]);
+  return ListJobs(*connection, std::move(request), limit);
+}
+
+}  // namespace scanforge::cli
