@@ -18,8 +18,10 @@ find_package(spdlog CONFIG REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(GTest CONFIG REQUIRED)
 find_package(benchmark CONFIG REQUIRED)
+find_package(Eigen3 CONFIG REQUIRED)
 
 enable_testing()
+include(cmake/fuzz.cmake)
 
 # Generated code is compiled as system headers so its warnings do not fail our build.
 include_directories(${CMAKE_SOURCE_DIR})

@@ -37,3 +37,4 @@ target_link_libraries(scanforge_client_flags PUBLIC scanforge_rpc absl::flags)
 add_library(scanforge_health_server STATIC rpc/health_server.cc)
 target_link_libraries(scanforge_health_server PUBLIC gRPC::grpc++ gRPC::grpc++_reflection
   absl::status absl::statusor)
+add_subdirectory(formats)

@@ -38,3 +38,4 @@ file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/demo-test)
 add_test(NAME demo COMMAND bash ${CMAKE_SOURCE_DIR}/tools/demo.sh ${CMAKE_BINARY_DIR}
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/demo-test)
 set_tests_properties(demo PROPERTIES TIMEOUT 300)
+add_subdirectory(formats)

@@ -1,0 +1,11 @@
+# Point-cloud formats: the shared reader/writer interface, then one folder per format.
+add_library(scanforge_formats_core STATIC byte_source.cc)
+target_link_libraries(scanforge_formats_core PUBLIC absl::status absl::statusor absl::strings
+  absl::span Eigen3::Eigen)
+
+add_subdirectory(e57)
+add_subdirectory(las)
+add_subdirectory(ply)
+add_subdirectory(pcd)
+add_subdirectory(xyz)
+add_subdirectory(ptx)

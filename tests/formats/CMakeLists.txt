@@ -1,0 +1,6 @@
+add_subdirectory(e57)
+add_subdirectory(las)
+add_subdirectory(ply)
+add_subdirectory(pcd)
+add_subdirectory(xyz)
+add_subdirectory(ptx)
