@@ -38,3 +38,15 @@ add_library(scanforge_health_server STATIC rpc/health_server.cc)
 target_link_libraries(scanforge_health_server PUBLIC gRPC::grpc++ gRPC::grpc++_reflection
   absl::status absl::statusor)
 add_subdirectory(formats)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+
+add_library(scanforge_survey STATIC
+  survey/survey_reader.cc
+  survey/survey_writer.cc
+  survey/tile_block.cc
+  survey/tile_key.cc
+)
+target_link_libraries(scanforge_survey PUBLIC scanforge_store scanforge_proto Eigen3::Eigen
+  absl::flat_hash_map PkgConfig::ZSTD)

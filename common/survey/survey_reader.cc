@@ -1,0 +1,87 @@
+#include "common/survey/survey_reader.h"
+
+#include "absl/strings/str_cat.h"
+#include "common/survey/survey_writer.h"
+#include "common/survey/tile_block.h"
+
+namespace scanforge {
+
+absl::StatusOr<SurveyReader> SurveyReader::Open(Store* store, absl::string_view survey_id) {
+  absl::StatusOr<std::optional<std::string>> value = store->Get(Family::kSurveys, survey_id);
+  if (!value.ok()) return value.status();
+  if (!value->has_value()) return absl::NotFoundError(absl::StrCat("no survey ", survey_id));
+  v1::SurveyRecord record;
+  if (!record.ParseFromString(**value)) {
+    return absl::DataLossError(absl::StrCat("survey ", survey_id, ": corrupt record"));
+  }
+  return SurveyReader(store, std::move(record));
+}
+
+absl::StatusOr<v1::ScanRecord> SurveyReader::Scan(uint32_t index) const {
+  absl::StatusOr<std::optional<std::string>> value =
+      store_->Get(Family::kScans, ScanRecordKey(record_.id(), record_.generation(), index));
+  if (!value.ok()) return value.status();
+  if (!value->has_value()) {
+    return absl::NotFoundError(absl::StrCat("survey ", record_.id(), " has no scan ", index));
+  }
+  v1::ScanRecord scan;
+  if (!scan.ParseFromString(**value)) {
+    return absl::DataLossError(absl::StrCat("survey ", record_.id(), ": corrupt scan ", index));
+  }
+  return scan;
+}
+
+std::vector<TileCoord> SurveyReader::TilesIn(double min_x, double min_y, double max_x, double max_y,
+                                             double halo) const {
+  const double size = record_.tile_size();
+  const TileCoord low = TileOf(min_x - halo, min_y - halo, size);
+  const TileCoord high = TileOf(max_x + halo, max_y + halo, size);
+  std::vector<TileCoord> tiles;
+  for (const v1::TileSummary& tile : record_.tiles()) {
+    if (tile.tx() >= low.tx && tile.tx() <= high.tx && tile.ty() >= low.ty &&
+        tile.ty() <= high.ty) {
+      tiles.push_back(TileCoord{tile.tx(), tile.ty()});
+    }
+  }
+  return tiles;
+}
+
+absl::Status SurveyReader::ReadRange(const std::string& begin, const std::string& end,
+                                     TileCoord tile, TileBlockVisitor visit) const {
+  const size_t prefix = GenerationPrefix(record_.id(), record_.generation()).size();
+  const Eigen::Vector3d origin(tile.tx * record_.tile_size(), tile.ty * record_.tile_size(), 0);
+  absl::Status visit_status;
+  absl::Status status =
+      store_->Scan(Family::kTiles, begin, end, [&](absl::string_view key, absl::string_view value) {
+        std::optional<TileBlockKey> parsed = DecodeTileBlockKey(key, prefix);
+        if (!parsed.has_value() || parsed->part != TilePart::kPoints) return true;
+        absl::StatusOr<PointBlock> points =
+            DecodeTileBlock(value, origin,
+                            absl::StrCat("survey ", record_.id(), " tile ", tile.tx, ",", tile.ty,
+                                         " block ", parsed->block));
+        visit_status = points.ok() ? visit(parsed->scan, *points) : points.status();
+        return visit_status.ok();
+      });
+  if (!status.ok()) return status;
+  return visit_status;
+}
+
+absl::Status SurveyReader::ReadTile(TileCoord tile, TileBlockVisitor visit) const {
+  const std::string begin = TilePrefix(record_.id(), record_.generation(), tile);
+  return ReadRange(begin, PrefixEnd(begin), tile, visit);
+}
+
+absl::Status SurveyReader::ReadScan(
+    uint32_t scan, absl::FunctionRef<absl::Status(const PointBlock&)> visit) const {
+  for (const v1::TileSummary& summary : record_.tiles()) {
+    const TileCoord tile{summary.tx(), summary.ty()};
+    const std::string begin = TileScanPrefix(record_.id(), record_.generation(), tile, scan);
+    absl::Status status =
+        ReadRange(begin, PrefixEnd(begin), tile,
+                  [&](uint32_t, const PointBlock& points) { return visit(points); });
+    if (!status.ok()) return status;
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace scanforge
