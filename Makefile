@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 BUILD_TYPE ?= RelWithDebInfo
 JOBS ?= 2
 
-.PHONY: deps configure build test demo bench format clean
+.PHONY: deps configure build test demo bench fuzz format clean
 
 deps:
 	bash deploy/install-deps.sh
@@ -23,6 +23,14 @@ demo: build
 
 bench: build
 	bash bench/run.sh $(BUILD_DIR)
+
+# libFuzzer targets of every reader, built with clang in build-fuzz, FUZZ_SECONDS each.
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCANFORGE_FUZZ=ON \
+	  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_COMPILER_LAUNCHER=ccache
+	cmake --build build-fuzz -j$(JOBS) --target e57_fuzz las_fuzz ply_fuzz pcd_fuzz ptx_fuzz xyz_fuzz
+	bash tests/fuzz/run_fuzzers.sh build-fuzz $(FUZZ_SECONDS)
 
 format:
 	git ls-files '*.cc' '*.h' | xargs clang-format -i

@@ -6,6 +6,11 @@
 #   seed files and a fixed set of mutations of them (truncations, bit flips, overwrites), so every
 #   test run exercises the reader on damaged input.
 option(SCANFORGE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+if(SCANFORGE_FUZZ)
+  # Coverage and sanitizers in every library, so the fuzzer sees inside the readers.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 function(scanforge_add_fuzzer name source)
   cmake_parse_arguments(FUZZ "" "" "LIBS;SEEDS" ${ARGN})

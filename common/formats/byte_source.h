@@ -1,9 +1,11 @@
 #ifndef SCANFORGE_COMMON_FORMATS_BYTE_SOURCE_H_
 #define SCANFORGE_COMMON_FORMATS_BYTE_SOURCE_H_
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
@@ -29,8 +31,10 @@ std::unique_ptr<ByteSource> MemorySource(std::string data, std::string name = "m
 // Sequential buffered reading over a ByteSource, for text and stream formats.
 class ByteStream {
  public:
+  // The buffer is never larger than the input needs (small inputs, fuzzing stay cheap).
   explicit ByteStream(ByteSource* source, size_t buffer_bytes = 4 << 20)
-      : source_(source), buffer_(buffer_bytes) {}
+      : source_(source),
+        buffer_(static_cast<size_t>(std::min<uint64_t>(buffer_bytes, source->size() + 1))) {}
 
   uint64_t offset() const { return offset_; }
   bool at_end() const { return offset_ >= source_->size(); }
