@@ -19,6 +19,8 @@ function(scanforge_add_fuzzer name source)
     target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_libraries(${name} PRIVATE ${FUZZ_LIBS})
+    # The seeds start the corpus tests/fuzz/run_fuzzers.sh grows.
+    file(COPY ${FUZZ_SEEDS} DESTINATION ${CMAKE_BINARY_DIR}/fuzz-corpus/${name})
   else()
     add_executable(${name} ${source} ${CMAKE_SOURCE_DIR}/tests/fuzz/replay_main.cc)
     target_link_libraries(${name} PRIVATE ${FUZZ_LIBS})

@@ -1,0 +1,210 @@
+#include "common/formats/pcd/pcd_writer.h"
+
+#include <unistd.h>
+
+#include <bit>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "absl/strings/str_cat.h"
+
+namespace scanforge {
+namespace {
+
+static_assert(std::endian::native == std::endian::little,
+              "binary PCD is written in memory order, which readers take as little-endian");
+
+// WIDTH and POINTS are patched in place at Finish, so they get room for any uint64: 20
+// digits, zero-padded (PCL warns about trailing spaces in a PLY header; every parser reads
+// leading zeros as decimal).
+constexpr size_t kCountWidth = 20;
+
+bool ColumnsMatch(const PointBlock& block) {
+  const size_t n = block.size();
+  return block.y.size() == n && block.z.size() == n &&
+         (!block.has(kFieldIntensity) || block.intensity.size() == n) &&
+         (!block.has(kFieldColor) ||
+          (block.red.size() == n && block.green.size() == n && block.blue.size() == n)) &&
+         (!block.has(kFieldClassification) || block.classification.size() == n);
+}
+
+class PcdWriter : public PointWriter {
+ public:
+  PcdWriter(const std::string& path, const PcdWriterOptions& options, std::FILE* file)
+      : path_(path), partial_(path + ".partial"), binary_(options.binary), file_(file) {}
+
+  ~PcdWriter() override {
+    if (file_ != nullptr) {
+      std::fclose(file_);
+      ::unlink(partial_.c_str());
+    }
+  }
+
+  absl::Status BeginScan(const ScanInfo& scan) override {
+    if (file_ == nullptr) return Finished();
+    if (!header_written_) {
+      fields_ = scan.fields & (kFieldIntensity | kFieldColor | kFieldClassification);
+      if (absl::Status s = WriteHeader(); !s.ok()) return s;
+    }
+    scan_name_ = scan.name;
+    pose_ = scan.pose;
+    identity_pose_ = scan.pose.IsIdentity();
+    scan_point_ = 0;
+    in_scan_ = true;
+    return absl::OkStatus();
+  }
+
+  absl::Status Write(const PointBlock& block) override {
+    if (file_ == nullptr) return Finished();
+    if (!in_scan_) {
+      return absl::FailedPreconditionError(absl::StrCat(path_, ": Write before BeginScan"));
+    }
+    if (!ColumnsMatch(block)) {
+      return absl::InvalidArgumentError(absl::StrCat(path_, ": scan '", scan_name_,
+                                                     "': block columns differ from its ",
+                                                     block.size(), " points"));
+    }
+    buffer_.clear();
+    for (size_t i = 0; i < block.size(); ++i) {
+      Eigen::Vector3d p(block.x[i], block.y[i], block.z[i]);
+      if (!identity_pose_) p = pose_.Apply(p);
+      const Eigen::Vector3f stored = p.cast<float>();
+      if (!stored.allFinite()) {
+        return absl::InvalidArgumentError(absl::StrCat(path_, ": scan '", scan_name_, "' point ",
+                                                       scan_point_ + i,
+                                                       ": coordinate not finite as a float"));
+      }
+      Put(stored.x());
+      Put(stored.y());
+      Put(stored.z());
+      if (fields_ & kFieldIntensity) {
+        Put(block.has(kFieldIntensity) ? block.intensity[i] : 0.0f);
+      }
+      if (fields_ & kFieldColor) {
+        uint32_t rgb = 0xff000000u;
+        if (block.has(kFieldColor)) {
+          rgb |= uint32_t{block.red[i]} << 16 | uint32_t{block.green[i]} << 8 | block.blue[i];
+        }
+        Put(rgb);
+      }
+      if (fields_ & kFieldClassification) {
+        Put(block.has(kFieldClassification) ? block.classification[i] : uint8_t{0});
+      }
+      if (!binary_) buffer_.back() = '\n';
+    }
+    if (std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) {
+      return Errno("write");
+    }
+    count_ += block.size();
+    scan_point_ += block.size();
+    return absl::OkStatus();
+  }
+
+  absl::Status Finish() override {
+    if (file_ == nullptr) return Finished();
+    absl::Status status = header_written_ ? absl::OkStatus() : WriteHeader();
+    std::string count = std::to_string(count_);
+    count.insert(0, kCountWidth - count.size(), '0');
+    for (size_t at : {width_offset_, points_offset_}) {
+      if (status.ok() && (std::fseek(file_, static_cast<long>(at), SEEK_SET) != 0 ||
+                          std::fwrite(count.data(), 1, count.size(), file_) != count.size())) {
+        status = Errno("write the point count of");
+      }
+    }
+    if (status.ok() && (std::fflush(file_) != 0 || ::fsync(fileno(file_)) != 0)) {
+      status = Errno("flush");
+    }
+    if (std::fclose(file_) != 0 && status.ok()) status = Errno("close");
+    file_ = nullptr;
+    if (status.ok() && std::rename(partial_.c_str(), path_.c_str()) != 0) {
+      status = Errno("rename");
+    }
+    if (!status.ok()) ::unlink(partial_.c_str());
+    return status;
+  }
+
+ private:
+  absl::Status Finished() const {
+    return absl::FailedPreconditionError(absl::StrCat(path_, ": the writer has finished"));
+  }
+
+  absl::Status Errno(absl::string_view what) const {
+    return absl::InternalError(
+        absl::StrCat("cannot ", what, " ", partial_, ": ", std::strerror(errno)));
+  }
+
+  absl::Status WriteHeader() {
+    std::string names = "x y z", sizes = "4 4 4", types = "F F F", counts = "1 1 1";
+    auto add = [&](absl::string_view name, absl::string_view size, absl::string_view type) {
+      absl::StrAppend(&names, " ", name);
+      absl::StrAppend(&sizes, " ", size);
+      absl::StrAppend(&types, " ", type);
+      absl::StrAppend(&counts, " 1");
+    };
+    if (fields_ & kFieldIntensity) add("intensity", "4", "F");
+    if (fields_ & kFieldColor) add("rgb", "4", "U");
+    if (fields_ & kFieldClassification) add("classification", "1", "U");
+    std::string header =
+        absl::StrCat("# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS ", names,
+                     "\nSIZE ", sizes, "\nTYPE ", types, "\nCOUNT ", counts, "\nWIDTH ");
+    width_offset_ = header.size();
+    header.append(kCountWidth, '0');
+    header += "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS ";
+    points_offset_ = header.size();
+    header.append(kCountWidth, '0');
+    header += binary_ ? "\nDATA binary\n" : "\nDATA ascii\n";
+    header_written_ = true;
+    if (std::fwrite(header.data(), 1, header.size(), file_) != header.size()) {
+      return Errno("write");
+    }
+    return absl::OkStatus();
+  }
+
+  // One value, as little-endian binary or as ascii followed by a space.
+  template <typename T>
+  void Put(T value) {
+    if (!binary_) {
+      char text[32];
+      const std::to_chars_result end = std::to_chars(text, text + sizeof(text), value);
+      buffer_.append(text, end.ptr);
+      buffer_ += ' ';
+      return;
+    }
+    char bytes[sizeof(T)];
+    std::memcpy(bytes, &value, sizeof(T));
+    buffer_.append(bytes, sizeof(T));
+  }
+
+  const std::string path_;
+  const std::string partial_;
+  const bool binary_;
+  std::FILE* file_;  // null once finished
+  bool header_written_ = false;
+  uint32_t fields_ = 0;
+  size_t width_offset_ = 0;
+  size_t points_offset_ = 0;
+  std::string scan_name_;
+  Pose pose_;
+  bool identity_pose_ = true;
+  bool in_scan_ = false;
+  uint64_t scan_point_ = 0;
+  uint64_t count_ = 0;
+  std::string buffer_;
+};
+
+}  // namespace
+
+absl::StatusOr<std::unique_ptr<PointWriter>> OpenPcdWriter(const std::string& path,
+                                                           const PcdWriterOptions& options) {
+  const std::string partial = path + ".partial";
+  std::FILE* file = std::fopen(partial.c_str(), "wb");
+  if (file == nullptr) {
+    return absl::InternalError(absl::StrCat("cannot create ", partial, ": ", std::strerror(errno)));
+  }
+  return std::make_unique<PcdWriter>(path, options, file);
+}
+
+}  // namespace scanforge

@@ -1,0 +1,205 @@
+#include "common/formats/ply/ply_writer.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <bit>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "absl/strings/str_cat.h"
+
+namespace scanforge {
+namespace {
+
+using Encoding = PlyWriterOptions::Encoding;
+
+// The vertex count is patched in place at Finish, so it gets room for any uint64: 20
+// digits, zero-padded (PCL warns about trailing spaces in a PLY header; every parser reads
+// leading zeros as decimal).
+constexpr size_t kCountWidth = 20;
+
+bool ColumnsMatch(const PointBlock& block) {
+  const size_t n = block.size();
+  return block.y.size() == n && block.z.size() == n &&
+         (!block.has(kFieldIntensity) || block.intensity.size() == n) &&
+         (!block.has(kFieldColor) ||
+          (block.red.size() == n && block.green.size() == n && block.blue.size() == n)) &&
+         (!block.has(kFieldClassification) || block.classification.size() == n);
+}
+
+class PlyWriter : public PointWriter {
+ public:
+  PlyWriter(const std::string& path, const PlyWriterOptions& options, std::FILE* file)
+      : path_(path),
+        partial_(path + ".partial"),
+        encoding_(options.encoding),
+        swap_((options.encoding == Encoding::kBinaryBigEndian) !=
+              (std::endian::native == std::endian::big)),
+        file_(file) {}
+
+  ~PlyWriter() override {
+    if (file_ != nullptr) {
+      std::fclose(file_);
+      ::unlink(partial_.c_str());
+    }
+  }
+
+  absl::Status BeginScan(const ScanInfo& scan) override {
+    if (file_ == nullptr) return Finished();
+    if (!header_written_) {
+      fields_ = scan.fields & (kFieldIntensity | kFieldColor | kFieldClassification);
+      if (absl::Status s = WriteHeader(); !s.ok()) return s;
+    }
+    scan_name_ = scan.name;
+    pose_ = scan.pose;
+    identity_pose_ = scan.pose.IsIdentity();
+    scan_point_ = 0;
+    in_scan_ = true;
+    return absl::OkStatus();
+  }
+
+  absl::Status Write(const PointBlock& block) override {
+    if (file_ == nullptr) return Finished();
+    if (!in_scan_) {
+      return absl::FailedPreconditionError(absl::StrCat(path_, ": Write before BeginScan"));
+    }
+    if (!ColumnsMatch(block)) {
+      return absl::InvalidArgumentError(absl::StrCat(path_, ": scan '", scan_name_,
+                                                     "': block columns differ from its ",
+                                                     block.size(), " points"));
+    }
+    buffer_.clear();
+    for (size_t i = 0; i < block.size(); ++i) {
+      Eigen::Vector3d p(block.x[i], block.y[i], block.z[i]);
+      if (!identity_pose_) p = pose_.Apply(p);
+      if (!p.allFinite()) {
+        return absl::InvalidArgumentError(absl::StrCat(path_, ": scan '", scan_name_, "' point ",
+                                                       scan_point_ + i, ": non-finite coordinate"));
+      }
+      Put(p.x());
+      Put(p.y());
+      Put(p.z());
+      if (fields_ & kFieldIntensity) {
+        Put(block.has(kFieldIntensity) ? block.intensity[i] : 0.0f);
+      }
+      if (fields_ & kFieldColor) {
+        const bool has = block.has(kFieldColor);
+        Put(has ? block.red[i] : uint8_t{0});
+        Put(has ? block.green[i] : uint8_t{0});
+        Put(has ? block.blue[i] : uint8_t{0});
+      }
+      if (fields_ & kFieldClassification) {
+        Put(block.has(kFieldClassification) ? block.classification[i] : uint8_t{0});
+      }
+      if (encoding_ == Encoding::kAscii) buffer_.back() = '\n';
+    }
+    if (std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) {
+      return Errno("write");
+    }
+    count_ += block.size();
+    scan_point_ += block.size();
+    return absl::OkStatus();
+  }
+
+  absl::Status Finish() override {
+    if (file_ == nullptr) return Finished();
+    absl::Status status = header_written_ ? absl::OkStatus() : WriteHeader();
+    std::string count = std::to_string(count_);
+    count.insert(0, kCountWidth - count.size(), '0');
+    if (status.ok() && (std::fseek(file_, static_cast<long>(count_offset_), SEEK_SET) != 0 ||
+                        std::fwrite(count.data(), 1, count.size(), file_) != count.size())) {
+      status = Errno("write the vertex count of");
+    }
+    if (status.ok() && (std::fflush(file_) != 0 || ::fsync(fileno(file_)) != 0)) {
+      status = Errno("flush");
+    }
+    if (std::fclose(file_) != 0 && status.ok()) status = Errno("close");
+    file_ = nullptr;
+    if (status.ok() && std::rename(partial_.c_str(), path_.c_str()) != 0) {
+      status = Errno("rename");
+    }
+    if (!status.ok()) ::unlink(partial_.c_str());
+    return status;
+  }
+
+ private:
+  absl::Status Finished() const {
+    return absl::FailedPreconditionError(absl::StrCat(path_, ": the writer has finished"));
+  }
+
+  absl::Status Errno(absl::string_view what) const {
+    return absl::InternalError(
+        absl::StrCat("cannot ", what, " ", partial_, ": ", std::strerror(errno)));
+  }
+
+  absl::Status WriteHeader() {
+    static constexpr absl::string_view kFormats[] = {"ascii", "binary_little_endian",
+                                                     "binary_big_endian"};
+    std::string header = absl::StrCat("ply\nformat ", kFormats[static_cast<int>(encoding_)],
+                                      " 1.0\ncomment written by scanforge\nelement vertex ");
+    count_offset_ = header.size();
+    header.append(kCountWidth, '0');
+    header += "\nproperty double x\nproperty double y\nproperty double z\n";
+    if (fields_ & kFieldIntensity) header += "property float intensity\n";
+    if (fields_ & kFieldColor) {
+      header += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+    }
+    if (fields_ & kFieldClassification) header += "property uchar classification\n";
+    header += "end_header\n";
+    header_written_ = true;
+    if (std::fwrite(header.data(), 1, header.size(), file_) != header.size()) {
+      return Errno("write");
+    }
+    return absl::OkStatus();
+  }
+
+  // One value, as binary in the file's byte order or as ascii followed by a space.
+  template <typename T>
+  void Put(T value) {
+    if (encoding_ == Encoding::kAscii) {
+      char text[32];
+      const std::to_chars_result end = std::to_chars(text, text + sizeof(text), value);
+      buffer_.append(text, end.ptr);
+      buffer_ += ' ';
+      return;
+    }
+    char bytes[sizeof(T)];
+    std::memcpy(bytes, &value, sizeof(T));
+    if (swap_) std::reverse(bytes, bytes + sizeof(T));
+    buffer_.append(bytes, sizeof(T));
+  }
+
+  const std::string path_;
+  const std::string partial_;
+  const Encoding encoding_;
+  const bool swap_;
+  std::FILE* file_;  // null once finished
+  bool header_written_ = false;
+  uint32_t fields_ = 0;
+  size_t count_offset_ = 0;
+  std::string scan_name_;
+  Pose pose_;
+  bool identity_pose_ = true;
+  bool in_scan_ = false;
+  uint64_t scan_point_ = 0;
+  uint64_t count_ = 0;
+  std::string buffer_;
+};
+
+}  // namespace
+
+absl::StatusOr<std::unique_ptr<PointWriter>> OpenPlyWriter(const std::string& path,
+                                                           const PlyWriterOptions& options) {
+  const std::string partial = path + ".partial";
+  std::FILE* file = std::fopen(partial.c_str(), "wb");
+  if (file == nullptr) {
+    return absl::InternalError(absl::StrCat("cannot create ", partial, ": ", std::strerror(errno)));
+  }
+  return std::make_unique<PlyWriter>(path, options, file);
+}
+
+}  // namespace scanforge
