@@ -50,3 +50,6 @@ add_library(scanforge_survey STATIC
 )
 target_link_libraries(scanforge_survey PUBLIC scanforge_store scanforge_proto Eigen3::Eigen
   absl::flat_hash_map PkgConfig::ZSTD)
+
+add_library(scanforge_json STATIC util/json.cc)
+target_link_libraries(scanforge_json PUBLIC protobuf::libprotobuf)

@@ -8,8 +8,8 @@ packages=(
   libgrpc++-dev libgrpc-dev protobuf-compiler protobuf-compiler-grpc libprotobuf-dev
   libabsl-dev libeigen3-dev librocksdb-dev libspdlog-dev libfmt-dev libzstd-dev libssl-dev
   zlib1g-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libexpat1-dev libpcl-dev libopencv-dev libembree-dev libclang-rt-14-dev
-  docker-compose python3-grpcio python3-yaml
+  openssl libexpat1-dev libpcl-dev libopencv-dev libembree-dev libclang-rt-14-dev
+  docker-compose python3-grpcio python3-yaml nodejs npm
 )
 
 missing=()

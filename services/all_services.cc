@@ -1,11 +1,13 @@
 #include "services/all_services.h"
 
 #include "services/checksum/checksum_service.h"
+#include "services/ingest/ingest_service.h"
 
 namespace scanforge {
 
 absl::Status RegisterAllServices(ServiceRegistry& registry) {
-  return RegisterChecksumService(registry);
+  if (absl::Status s = RegisterChecksumService(registry); !s.ok()) return s;
+  return RegisterIngestService(registry);
 }
 
 }  // namespace scanforge

@@ -15,6 +15,7 @@ target_link_libraries(test_worker PRIVATE scanforge_worker)
 add_executable(integration_tests
   integration/access_integration_test.cc
   integration/cluster.cc
+  integration/ingest_integration_test.cc
   integration/jobs_integration_test.cc
 )
 target_link_libraries(integration_tests PRIVATE scanforge_rpc scanforge_proto GTest::gtest_main)
@@ -43,3 +44,8 @@ add_subdirectory(formats)
 add_executable(survey_test survey/survey_test.cc)
 target_link_libraries(survey_test PRIVATE scanforge_survey GTest::gtest_main)
 gtest_discover_tests(survey_test DISCOVERY_TIMEOUT 60)
+
+add_executable(ingest_test ingest/ingest_test.cc)
+target_link_libraries(ingest_test PRIVATE scanforge_ingest GTest::gtest_main)
+gtest_discover_tests(ingest_test DISCOVERY_TIMEOUT 60)
+add_subdirectory(simulate)

@@ -9,3 +9,8 @@ add_subdirectory(ply)
 add_subdirectory(pcd)
 add_subdirectory(xyz)
 add_subdirectory(ptx)
+
+# Every format behind one reader/writer factory, chosen by file name or format name.
+add_library(scanforge_formats STATIC registry.cc)
+target_link_libraries(scanforge_formats PUBLIC scanforge_format_e57 scanforge_format_las
+  scanforge_format_ply scanforge_format_pcd scanforge_format_xyz scanforge_format_ptx)

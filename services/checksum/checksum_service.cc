@@ -1,8 +1,7 @@
 #include "services/checksum/checksum_service.h"
 
-#include <google/protobuf/util/json_util.h>
-
 #include "absl/strings/str_cat.h"
+#include "common/util/json.h"
 #include "common/util/sha256.h"
 #include "scanforge/v1/checksum.pb.h"
 
@@ -59,15 +58,7 @@ absl::Status RunChecksum(JobContext& context) {
   }
   report.set_bytes_read(done);
 
-  std::string json;
-  google::protobuf::util::JsonPrintOptions options;
-  options.add_whitespace = true;
-  options.preserve_proto_field_names = true;
-  options.always_print_primitive_fields = true;
-  if (!google::protobuf::util::MessageToJsonString(report, &json, options).ok()) {
-    return absl::InternalError("cannot render checksum.json");
-  }
-  return context.AddResult("checksum.json", "application/json", json).status();
+  return context.AddResult("checksum.json", "application/json", ToReportJson(report)).status();
 }
 
 }  // namespace

@@ -118,6 +118,30 @@ TEST(AccessIntegrationTest, OversizedAndCorruptUploadsStoreNothing) {
   EXPECT_EQ(CountBlobs(cluster), 1);
 }
 
+TEST(AccessIntegrationTest, ServesTlsWithTheGivenCertificate) {
+  Cluster cluster;
+  const std::string cert = cluster.dir() + "/cert.pem", key = cluster.dir() + "/key.pem";
+  const std::string openssl =
+      "openssl req -x509 -newkey rsa:2048 -nodes -days 1 -subj /CN=localhost "
+      "-addext subjectAltName=DNS:localhost,IP:127.0.0.1 -keyout " +
+      key + " -out " + cert + " >/dev/null 2>&1";
+  ASSERT_EQ(std::system(openssl.c_str()), 0) << "openssl could not make a test certificate";
+  cluster.StartGateway({"--tls_cert=" + cert, "--tls_key=" + key});
+
+  v1::ListJobsRequest list;
+  v1::ListJobsResponse jobs;
+  absl::StatusOr<GatewayChannel> tls =
+      GatewayChannel::Open(ChannelOptions{cluster.target(), cert, Cluster::kViewer});
+  ASSERT_TRUE(tls.ok()) << tls.status();
+  auto secure = v1::JobService::NewStub(tls->channel());
+  EXPECT_TRUE(secure->List(cluster.Context(Cluster::kViewer).get(), list, &jobs).ok());
+  // A plaintext client cannot talk to it.
+  EXPECT_EQ(cluster.Jobs(Cluster::kViewer)
+                ->List(cluster.Context(Cluster::kViewer, absl::Seconds(3)).get(), list, &jobs)
+                .error_code(),
+            grpc::StatusCode::UNAVAILABLE);
+}
+
 TEST(AccessIntegrationTest, ChecksumServiceVerifiesUploadsEndToEnd) {
   Cluster cluster;
   cluster.StartGateway();

@@ -55,6 +55,8 @@ class Cluster {
   Process& worker(const std::string& name) { return *workers_.at(name); }
 
   GatewayChannel Channel(const std::string& token) const;
+  const std::string& target() const { return target_; }
+  const std::string& dir() const { return dir_.path(); }
   std::unique_ptr<v1::JobService::Stub> Jobs(const std::string& token = kOperator) const;
   std::unique_ptr<v1::DataService::Stub> Data(const std::string& token = kOperator) const;
   std::unique_ptr<v1::WorkerService::Stub> Workers(const std::string& token = kWorker) const;

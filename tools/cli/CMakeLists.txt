@@ -6,12 +6,15 @@ add_executable(scanforge
   command.cc
   connection.cc
   fetch_command.cc
+  export_command.cc
   health_command.cc
+  ingest_command.cc
   job_flags.cc
   job_format.cc
   job_params.cc
   job_watcher.cc
   jobs_command.cc
+  local_store_session.cc
   media_type.cc
   serve_command.cc
   serve_tokens.cc
@@ -22,6 +25,6 @@ add_executable(scanforge
   watch_command.cc
 )
 target_link_libraries(scanforge PRIVATE
-  scanforge_gateway scanforge_worker scanforge_services scanforge_client_flags scanforge_proto
+  scanforge_gateway scanforge_worker scanforge_services scanforge_ingest scanforge_simulate scanforge_client_flags scanforge_proto
   absl::flags absl::flags_parse absl::flags_reflection absl::status absl::statusor absl::strings
   absl::str_format absl::synchronization absl::time spdlog::spdlog)

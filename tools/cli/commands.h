@@ -14,6 +14,8 @@ int RunWatchCommand(int argc, char** argv);
 int RunFetchCommand(int argc, char** argv);
 int RunCancelCommand(int argc, char** argv);
 int RunHealthCommand(int argc, char** argv);
+int RunIngestCommand(int argc, char** argv);
+int RunExportCommand(int argc, char** argv);
 
 }  // namespace scanforge::cli
 

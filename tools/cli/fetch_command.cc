@@ -11,11 +11,9 @@
 #include "tools/cli/command.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/connection.h"
+#include "tools/cli/job_flags.h"
 #include "tools/cli/job_format.h"
 
-ABSL_FLAG(std::string, out, "",
-          "Where to write: a directory (created if missing) for a job's results, a file for "
-          "--blob.");
 ABSL_FLAG(std::string, blob, "", "Download this one blob instead of a job's results.");
 
 namespace scanforge::cli {
@@ -80,7 +78,8 @@ int RunFetchCommand(int argc, char** argv) {
        .summary = "downloads a job's results, or one blob, verifying size and sha256.",
        .usage = "JOB_ID --out=DIR\n       scanforge fetch --blob=BLOB_ID --out=FILE\n\n"
                 "Prints the path of each file written.",
-       .flag_files = {"tools/cli/fetch_command.cc", "rpc/client_flags.cc"}});
+       .flag_files = {"tools/cli/fetch_command.cc", "tools/cli/job_flags.cc",
+                      "rpc/client_flags.cc"}});
   const std::string out = absl::GetFlag(FLAGS_out);
   const std::string blob = absl::GetFlag(FLAGS_blob);
   if (out.empty()) return UsageError(kCommand, "--out is required");

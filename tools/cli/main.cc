@@ -6,6 +6,7 @@
 
 #include "tools/cli/command.h"
 #include "tools/cli/commands.h"
+#include "tools/simulate/simulate_command.h"
 
 namespace {
 
@@ -29,6 +30,12 @@ constexpr Command kCommands[] = {
      scanforge::cli::RunFetchCommand},
     {"cancel", "cancel jobs", scanforge::cli::RunCancelCommand},
     {"health", "check that a gateway is serving", scanforge::cli::RunHealthCommand},
+    {"ingest", "read point-cloud files into a tiled survey (offline, on a data dir)",
+     scanforge::cli::RunIngestCommand},
+    {"export", "write a stored survey to a point-cloud file (offline)",
+     scanforge::cli::RunExportCommand},
+    {"simulate", "simulate a TLS survey of a warehouse with ground truth",
+     scanforge::simulate::RunSimulateCommand},
 };
 
 void PrintCommands(FILE* out) {

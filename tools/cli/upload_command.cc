@@ -15,11 +15,10 @@
 #include "tools/cli/command.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/connection.h"
+#include "tools/cli/job_flags.h"
 #include "tools/cli/media_type.h"
 #include "tools/cli/terminal.h"
 
-ABSL_FLAG(std::string, name, "",
-          "Name of the stored blob (default: the file's base name); only with one file.");
 ABSL_FLAG(std::string, media_type, "",
           "Media type of the blobs (default: from the extension, application/octet-stream when "
           "unknown).");
@@ -141,7 +140,8 @@ int RunUploadCommand(int argc, char** argv) {
       {.name = kCommand,
        .summary = "uploads files as blobs and prints `<blob_id>\\t<file>` for each.",
        .usage = "[--name=NAME] [--media_type=TYPE] FILE...",
-       .flag_files = {"tools/cli/upload_command.cc", "rpc/client_flags.cc"}});
+       .flag_files = {"tools/cli/upload_command.cc", "tools/cli/job_flags.cc",
+                      "rpc/client_flags.cc"}});
   if (files.empty()) return UsageError(kCommand, "no files given");
   if (!absl::GetFlag(FLAGS_name).empty() && files.size() > 1) {
     return UsageError(kCommand, "--name names one file, not several");

@@ -1,0 +1,113 @@
+// The ingest service in the real scanforge-worker: uploaded files become a survey atomically,
+// again the same survey when re-ingested, and a bad file fails the job leaving no survey.
+#include <google/protobuf/util/json_util.h>
+
+#include "absl/strings/match.h"
+#include "absl/strings/str_cat.h"
+#include "common/util/sha256.h"
+#include "gtest/gtest.h"
+#include "scanforge/v1/survey.pb.h"
+#include "tests/integration/cluster.h"
+
+namespace scanforge {
+namespace {
+
+std::string Upload(Cluster& cluster, const std::string& name, const std::string& data) {
+  v1::BlobInfo info;
+  auto context = cluster.Context();
+  auto writer = cluster.Data()->Upload(context.get(), &info);
+  v1::UploadRequest header;
+  header.mutable_header()->set_name(name);
+  header.mutable_header()->set_size_bytes(static_cast<int64_t>(data.size()));
+  header.mutable_header()->set_sha256_hex(Sha256::HexOf(data));
+  writer->Write(header);
+  v1::UploadRequest chunk;
+  chunk.set_chunk(data);
+  writer->Write(chunk);
+  writer->WritesDone();
+  EXPECT_TRUE(writer->Finish().ok());
+  return info.id();
+}
+
+v1::Job Ingest(Cluster& cluster, const std::vector<std::string>& blob_ids) {
+  v1::IngestParams params;
+  for (const std::string& id : blob_ids) params.add_blob_ids(id);
+  v1::SubmitJobRequest request;
+  request.set_kind("ingest");
+  request.mutable_params()->PackFrom(params);
+  v1::SubmitJobResponse response;
+  EXPECT_TRUE(cluster.Jobs()->Submit(cluster.Context().get(), request, &response).ok());
+  return cluster.WaitFor(response.job().id(), IsDone, absl::Seconds(60));
+}
+
+v1::IngestReport Report(Cluster& cluster, const v1::Job& job) {
+  v1::DownloadRequest request;
+  request.set_blob_id(job.results(0).blob_id());
+  auto context = cluster.Context(Cluster::kViewer);
+  auto reader = cluster.Data(Cluster::kViewer)->Download(context.get(), request);
+  std::string json;
+  v1::DownloadChunk chunk;
+  while (reader->Read(&chunk)) json += chunk.data();
+  EXPECT_TRUE(reader->Finish().ok());
+  v1::IngestReport report;
+  EXPECT_TRUE(google::protobuf::util::JsonStringToMessage(json, &report).ok()) << json;
+  return report;
+}
+
+std::optional<v1::SurveyRecord> Survey(Cluster& cluster, const std::string& id) {
+  v1::StoreGetRequest request;
+  request.set_family(v1::SURVEYS);
+  request.set_key(id);
+  v1::StoreGetResponse response;
+  EXPECT_TRUE(
+      cluster.Stores()->Get(cluster.Context(Cluster::kWorker).get(), request, &response).ok());
+  if (!response.found()) return std::nullopt;
+  v1::SurveyRecord record;
+  EXPECT_TRUE(record.ParseFromString(response.value()));
+  return record;
+}
+
+TEST(IngestIntegrationTest, UploadedFilesBecomeASurveyOnceAndAgainTheSame) {
+  Cluster cluster;
+  cluster.StartGateway();
+  cluster.StartWorker("ingest", {"--services=ingest"}, SCANFORGE_WORKER_BIN);
+  std::string xyz;
+  for (int i = 0; i < 30000; ++i) {
+    absl::StrAppend(&xyz, (i % 300) * 0.1, " ", (i / 300) * 0.1, " ", 0.001 * (i % 7), "\n");
+  }
+  const std::string blob = Upload(cluster, "floor.xyz", xyz);
+  v1::Job job = Ingest(cluster, {blob});
+  ASSERT_EQ(job.state(), v1::SUCCEEDED) << job.error();
+  ASSERT_EQ(job.results_size(), 1);
+  v1::IngestReport report = Report(cluster, job);
+  EXPECT_EQ(report.point_count(), 30000u);
+  EXPECT_EQ(report.scans(), 1u);
+  EXPECT_EQ(report.tiles(), 3u);  // 30 m x 10 m at 10 m tiles
+  std::optional<v1::SurveyRecord> survey = Survey(cluster, report.survey_id());
+  ASSERT_TRUE(survey.has_value());
+  EXPECT_EQ(survey->point_count(), 30000u);
+  EXPECT_FALSE(survey->has_origins());
+  EXPECT_NEAR(survey->bounds().max().x(), 29.9, 1e-6);
+
+  v1::Job again = Ingest(cluster, {blob});
+  ASSERT_EQ(again.state(), v1::SUCCEEDED);
+  EXPECT_EQ(Report(cluster, again).survey_id(), report.survey_id());
+  EXPECT_EQ(Survey(cluster, report.survey_id())->point_count(), 30000u);
+}
+
+TEST(IngestIntegrationTest, ABadFileFailsTheJobWithItsLocationAndStoresNoSurvey) {
+  Cluster cluster;
+  cluster.StartGateway();
+  cluster.StartWorker("ingest", {"--services=ingest"}, SCANFORGE_WORKER_BIN);
+  const std::string good = Upload(cluster, "ok.xyz", "1 2 3\n4 5 6\n");
+  const std::string bad = Upload(cluster, "broken.xyz", "1 2 3\n4 five 6\n");
+  v1::Job job = Ingest(cluster, {good, bad});
+  EXPECT_EQ(job.state(), v1::FAILED);
+  EXPECT_EQ(job.attempt(), 1) << "a bad file must not be retried";
+  EXPECT_TRUE(absl::StrContains(job.error(), "broken.xyz")) << job.error();
+  EXPECT_TRUE(absl::StrContains(job.error(), "2")) << "the line at fault: " << job.error();
+  EXPECT_EQ(job.results_size(), 0);
+}
+
+}  // namespace
+}  // namespace scanforge
