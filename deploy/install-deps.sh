@@ -9,8 +9,12 @@ packages=(
   libabsl-dev libeigen3-dev librocksdb-dev libspdlog-dev libfmt-dev libzstd-dev libssl-dev
   zlib1g-dev libgtest-dev libgmock-dev libbenchmark-dev
   openssl libexpat1-dev libpcl-dev libopencv-dev libembree-dev libclang-rt-14-dev
-  docker-compose python3-grpcio python3-yaml nodejs npm
+  docker-compose python3-grpcio python3-yaml
 )
+# Node runs the independent E57 check (web-e57). A machine that already has node and npm (from
+# any source) keeps them: Debian's packages conflict with other installs.
+command -v node >/dev/null 2>&1 || packages+=(nodejs)
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do
