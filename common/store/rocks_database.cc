@@ -26,6 +26,9 @@ rocksdb::ColumnFamilyOptions OptionsFor(Column column,
       options.enable_blob_files = true;
       options.min_blob_size = 16 << 10;
       options.enable_blob_garbage_collection = true;
+      // Values move to blob files only when a memtable flushes, so the memtable holds them
+      // whole until then: keep it small, so ingest memory stays flat in the survey size.
+      options.write_buffer_size = 16 << 20;
       break;
     case Column::kQueue:
       // Every entry is deleted once its job finishes. Compact files dense with tombstones so
