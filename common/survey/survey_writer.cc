@@ -111,6 +111,8 @@ absl::Status SurveyWriter::Add(const PointBlock& block) {
   if (!in_scan_) return absl::FailedPreconditionError("Add outside a scan");
   const Eigen::Matrix3d rotation = pose_.rotation.normalized().toRotationMatrix();
   const double tan_limit = std::tan(options_.histogram_max_elevation_deg * M_PI / 180.0);
+  const double tan_limit2 = tan_limit * tan_limit;
+  const bool has_origin = scan_.has_origin();
   TileCoord last{std::numeric_limits<int32_t>::min(), 0};
   PointBlock* buffer = nullptr;
   for (size_t i = 0; i < block.size(); ++i) {
@@ -120,9 +122,11 @@ absl::Status SurveyWriter::Add(const PointBlock& block) {
     scan_.set_point_count(scan_.point_count() + 1);
 
     const Eigen::Vector3d rel = local - origin_in_scan_;
-    const double horizontal = std::hypot(rel.x(), rel.y());
-    if (scan_.has_origin() && rel.z() < tan_limit * horizontal) {
-      const int degree = static_cast<int>(std::floor(std::atan2(rel.z(), horizontal) * 180 / M_PI));
+    const double horizontal2 = rel.x() * rel.x() + rel.y() * rel.y();
+    // elevation < limit (< 0) without a square root or atan2 for the points above it
+    if (has_origin && rel.z() < 0 && rel.z() * rel.z() > tan_limit2 * horizontal2) {
+      const double elevation = std::atan2(rel.z(), std::sqrt(horizontal2));
+      const int degree = static_cast<int>(std::floor(elevation * 180 / M_PI));
       const int32_t bin = static_cast<int32_t>(std::floor(world.z() / options_.histogram_bin));
       ++histogram_[degree][bin];
     }

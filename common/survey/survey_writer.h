@@ -20,7 +20,8 @@ struct SurveyWriterOptions {
   // (tiles touched by a scan) x block_points.
   size_t block_points = 1 << 16;
   double histogram_bin = 0.005;  // Δh of the near-station height histogram (thesis §3.3.1)
-  // Elevations (scanner frame, degrees) the histogram keeps: the ground below the station.
+  // Elevations (scanner frame, degrees, negative) the histogram keeps: the ground below the
+  // station.
   int histogram_max_elevation_deg = -20;
 };
 
