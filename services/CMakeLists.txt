@@ -1,3 +1,4 @@
+add_subdirectory(ground)
 add_subdirectory(ingest)
 
 add_library(scanforge_services STATIC

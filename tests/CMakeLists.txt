@@ -55,3 +55,4 @@ target_link_libraries(ingest_memory_test PRIVATE scanforge_format_e57 GTest::gte
 target_compile_definitions(ingest_memory_test PRIVATE SCANFORGE_CLI_BIN="$<TARGET_FILE:scanforge>")
 add_dependencies(ingest_memory_test scanforge)
 gtest_discover_tests(ingest_memory_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+add_subdirectory(ground)

@@ -1,0 +1,8 @@
+add_executable(ground_test virtual_points_test.cc)
+target_link_libraries(ground_test PRIVATE scanforge_ground GTest::gtest_main)
+gtest_discover_tests(ground_test DISCOVERY_TIMEOUT 60)
+
+add_executable(ground_simulated_test virtual_points_simulated_test.cc)
+target_link_libraries(ground_simulated_test PRIVATE scanforge_ground scanforge_survey
+  scanforge_simulate GTest::gtest_main)
+gtest_discover_tests(ground_simulated_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
