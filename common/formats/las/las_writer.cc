@@ -1,9 +1,6 @@
 #include "common/formats/las/las_writer.h"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -13,6 +10,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/formats/las/las_header.h"
+#include "common/formats/partial_file.h"
 
 namespace scanforge {
 namespace {
@@ -34,20 +32,12 @@ bool ColumnsMatch(const PointBlock& block) {
 class LasWriter : public PointWriter {
  public:
   LasWriter(const std::string& path, const LasWriterOptions& options,
-            const las::PointLayout& layout, std::FILE* file)
+            const las::PointLayout& layout, std::unique_ptr<PartialFile> file)
       : path_(path),
-        partial_(path + ".partial"),
         options_(options),
         layout_(layout),
         header_size_(las::HeaderSizeForMinor(options.minor_version)),
-        file_(file) {}
-
-  ~LasWriter() override {
-    if (file_ != nullptr) {
-      std::fclose(file_);
-      ::unlink(partial_.c_str());
-    }
-  }
+        file_(std::move(file)) {}
 
   absl::Status BeginScan(const ScanInfo& scan) override {
     if (file_ == nullptr) return Finished();
@@ -84,8 +74,9 @@ class LasWriter : public PointWriter {
         return s;
       }
     }
-    if (std::fwrite(records_.data(), 1, records_.size(), file_) != records_.size()) {
-      return Errno("write");
+    if (absl::Status s = file_->Write(absl::string_view(records_.data(), records_.size()));
+        !s.ok()) {
+      return s;
     }
     bounds_ = bounds;
     count_ += n;
@@ -119,30 +110,15 @@ class LasWriter : public PointWriter {
     header.creation_year = static_cast<uint16_t>(utc.tm_year + 1900);
     const std::string bytes = las::EncodeHeader(header);
 
-    absl::Status status;
-    if (std::fseek(file_, 0, SEEK_SET) != 0 ||
-        std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
-      status = Errno("write the header of");
-    } else if (std::fflush(file_) != 0 || ::fsync(fileno(file_)) != 0) {
-      status = Errno("flush");
-    }
-    if (std::fclose(file_) != 0 && status.ok()) status = Errno("close");
-    file_ = nullptr;
-    if (status.ok() && std::rename(partial_.c_str(), path_.c_str()) != 0) {
-      status = Errno("rename");
-    }
-    if (!status.ok()) ::unlink(partial_.c_str());
+    absl::Status status = file_->WriteAt(0, bytes);
+    if (status.ok()) status = file_->Commit();
+    file_.reset();
     return status;
   }
 
  private:
   absl::Status Finished() const {
     return absl::FailedPreconditionError(absl::StrCat(path_, ": the writer has finished"));
-  }
-
-  absl::Status Errno(absl::string_view what) const {
-    return absl::InternalError(
-        absl::StrCat("cannot ", what, " ", partial_, ": ", std::strerror(errno)));
   }
 
   absl::Status PointError(size_t i, absl::string_view message) const {
@@ -207,11 +183,10 @@ class LasWriter : public PointWriter {
   }
 
   const std::string path_;
-  const std::string partial_;
   const LasWriterOptions options_;
   const las::PointLayout layout_;
   const int header_size_;
-  std::FILE* file_;  // null once finished
+  std::unique_ptr<PartialFile> file_;  // null once finished
   std::string scan_name_;
   Pose pose_;
   bool identity_pose_ = true;
@@ -244,21 +219,12 @@ absl::StatusOr<std::unique_ptr<PointWriter>> OpenLasWriter(const std::string& pa
     return absl::InvalidArgumentError(
         absl::StrCat(path, ": scale ", options.scale, " is not a positive number"));
   }
-  const std::string partial = path + ".partial";
-  std::FILE* file = std::fopen(partial.c_str(), "wb");
-  if (file == nullptr) {
-    return absl::InternalError(absl::StrCat("cannot create ", partial, ": ", std::strerror(errno)));
-  }
+  absl::StatusOr<std::unique_ptr<PartialFile>> file = PartialFile::Create(path);
+  if (!file.ok()) return file.status();
   // Room for the header, written at Finish once counts and bounds are known.
   const std::string placeholder(las::HeaderSizeForMinor(options.minor_version), '\0');
-  if (std::fwrite(placeholder.data(), 1, placeholder.size(), file) != placeholder.size()) {
-    const absl::Status status =
-        absl::InternalError(absl::StrCat("cannot write ", partial, ": ", std::strerror(errno)));
-    std::fclose(file);
-    ::unlink(partial.c_str());
-    return status;
-  }
-  return std::make_unique<LasWriter>(path, options, *las::LayoutOfFormat(format), file);
+  if (absl::Status s = (*file)->Write(placeholder); !s.ok()) return s;
+  return std::make_unique<LasWriter>(path, options, *las::LayoutOfFormat(format), *std::move(file));
 }
 
 }  // namespace scanforge

@@ -1,15 +1,13 @@
 #include "common/formats/pcd/pcd_writer.h"
 
-#include <unistd.h>
-
 #include <bit>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 
 #include "absl/strings/str_cat.h"
+#include "common/formats/partial_file.h"
 
 namespace scanforge {
 namespace {
@@ -33,15 +31,9 @@ bool ColumnsMatch(const PointBlock& block) {
 
 class PcdWriter : public PointWriter {
  public:
-  PcdWriter(const std::string& path, const PcdWriterOptions& options, std::FILE* file)
-      : path_(path), partial_(path + ".partial"), binary_(options.binary), file_(file) {}
-
-  ~PcdWriter() override {
-    if (file_ != nullptr) {
-      std::fclose(file_);
-      ::unlink(partial_.c_str());
-    }
-  }
+  PcdWriter(const std::string& path, const PcdWriterOptions& options,
+            std::unique_ptr<PartialFile> file)
+      : path_(path), binary_(options.binary), file_(std::move(file)) {}
 
   absl::Status BeginScan(const ScanInfo& scan) override {
     if (file_ == nullptr) return Finished();
@@ -95,9 +87,7 @@ class PcdWriter : public PointWriter {
       }
       if (!binary_) buffer_.back() = '\n';
     }
-    if (std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) {
-      return Errno("write");
-    }
+    if (absl::Status s = file_->Write(buffer_); !s.ok()) return s;
     count_ += block.size();
     scan_point_ += block.size();
     return absl::OkStatus();
@@ -109,31 +99,16 @@ class PcdWriter : public PointWriter {
     std::string count = std::to_string(count_);
     count.insert(0, kCountWidth - count.size(), '0');
     for (size_t at : {width_offset_, points_offset_}) {
-      if (status.ok() && (std::fseek(file_, static_cast<long>(at), SEEK_SET) != 0 ||
-                          std::fwrite(count.data(), 1, count.size(), file_) != count.size())) {
-        status = Errno("write the point count of");
-      }
+      if (status.ok()) status = file_->WriteAt(at, count);
     }
-    if (status.ok() && (std::fflush(file_) != 0 || ::fsync(fileno(file_)) != 0)) {
-      status = Errno("flush");
-    }
-    if (std::fclose(file_) != 0 && status.ok()) status = Errno("close");
-    file_ = nullptr;
-    if (status.ok() && std::rename(partial_.c_str(), path_.c_str()) != 0) {
-      status = Errno("rename");
-    }
-    if (!status.ok()) ::unlink(partial_.c_str());
+    if (status.ok()) status = file_->Commit();
+    file_.reset();
     return status;
   }
 
  private:
   absl::Status Finished() const {
     return absl::FailedPreconditionError(absl::StrCat(path_, ": the writer has finished"));
-  }
-
-  absl::Status Errno(absl::string_view what) const {
-    return absl::InternalError(
-        absl::StrCat("cannot ", what, " ", partial_, ": ", std::strerror(errno)));
   }
 
   absl::Status WriteHeader() {
@@ -157,10 +132,7 @@ class PcdWriter : public PointWriter {
     header.append(kCountWidth, '0');
     header += binary_ ? "\nDATA binary\n" : "\nDATA ascii\n";
     header_written_ = true;
-    if (std::fwrite(header.data(), 1, header.size(), file_) != header.size()) {
-      return Errno("write");
-    }
-    return absl::OkStatus();
+    return file_->Write(header);
   }
 
   // One value, as little-endian binary or as ascii followed by a space.
@@ -179,9 +151,8 @@ class PcdWriter : public PointWriter {
   }
 
   const std::string path_;
-  const std::string partial_;
   const bool binary_;
-  std::FILE* file_;  // null once finished
+  std::unique_ptr<PartialFile> file_;  // null once finished
   bool header_written_ = false;
   uint32_t fields_ = 0;
   size_t width_offset_ = 0;
@@ -199,12 +170,9 @@ class PcdWriter : public PointWriter {
 
 absl::StatusOr<std::unique_ptr<PointWriter>> OpenPcdWriter(const std::string& path,
                                                            const PcdWriterOptions& options) {
-  const std::string partial = path + ".partial";
-  std::FILE* file = std::fopen(partial.c_str(), "wb");
-  if (file == nullptr) {
-    return absl::InternalError(absl::StrCat("cannot create ", partial, ": ", std::strerror(errno)));
-  }
-  return std::make_unique<PcdWriter>(path, options, file);
+  absl::StatusOr<std::unique_ptr<PartialFile>> file = PartialFile::Create(path);
+  if (!file.ok()) return file.status();
+  return std::make_unique<PcdWriter>(path, options, *std::move(file));
 }
 
 }  // namespace scanforge

@@ -1,16 +1,14 @@
 #include "common/formats/ply/ply_writer.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <bit>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 
 #include "absl/strings/str_cat.h"
+#include "common/formats/partial_file.h"
 
 namespace scanforge {
 namespace {
@@ -33,20 +31,13 @@ bool ColumnsMatch(const PointBlock& block) {
 
 class PlyWriter : public PointWriter {
  public:
-  PlyWriter(const std::string& path, const PlyWriterOptions& options, std::FILE* file)
+  PlyWriter(const std::string& path, const PlyWriterOptions& options,
+            std::unique_ptr<PartialFile> file)
       : path_(path),
-        partial_(path + ".partial"),
         encoding_(options.encoding),
         swap_((options.encoding == Encoding::kBinaryBigEndian) !=
               (std::endian::native == std::endian::big)),
-        file_(file) {}
-
-  ~PlyWriter() override {
-    if (file_ != nullptr) {
-      std::fclose(file_);
-      ::unlink(partial_.c_str());
-    }
-  }
+        file_(std::move(file)) {}
 
   absl::Status BeginScan(const ScanInfo& scan) override {
     if (file_ == nullptr) return Finished();
@@ -97,9 +88,7 @@ class PlyWriter : public PointWriter {
       }
       if (encoding_ == Encoding::kAscii) buffer_.back() = '\n';
     }
-    if (std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) {
-      return Errno("write");
-    }
+    if (absl::Status s = file_->Write(buffer_); !s.ok()) return s;
     count_ += block.size();
     scan_point_ += block.size();
     return absl::OkStatus();
@@ -110,30 +99,15 @@ class PlyWriter : public PointWriter {
     absl::Status status = header_written_ ? absl::OkStatus() : WriteHeader();
     std::string count = std::to_string(count_);
     count.insert(0, kCountWidth - count.size(), '0');
-    if (status.ok() && (std::fseek(file_, static_cast<long>(count_offset_), SEEK_SET) != 0 ||
-                        std::fwrite(count.data(), 1, count.size(), file_) != count.size())) {
-      status = Errno("write the vertex count of");
-    }
-    if (status.ok() && (std::fflush(file_) != 0 || ::fsync(fileno(file_)) != 0)) {
-      status = Errno("flush");
-    }
-    if (std::fclose(file_) != 0 && status.ok()) status = Errno("close");
-    file_ = nullptr;
-    if (status.ok() && std::rename(partial_.c_str(), path_.c_str()) != 0) {
-      status = Errno("rename");
-    }
-    if (!status.ok()) ::unlink(partial_.c_str());
+    if (status.ok()) status = file_->WriteAt(count_offset_, count);
+    if (status.ok()) status = file_->Commit();
+    file_.reset();
     return status;
   }
 
  private:
   absl::Status Finished() const {
     return absl::FailedPreconditionError(absl::StrCat(path_, ": the writer has finished"));
-  }
-
-  absl::Status Errno(absl::string_view what) const {
-    return absl::InternalError(
-        absl::StrCat("cannot ", what, " ", partial_, ": ", std::strerror(errno)));
   }
 
   absl::Status WriteHeader() {
@@ -151,9 +125,7 @@ class PlyWriter : public PointWriter {
     if (fields_ & kFieldClassification) header += "property uchar classification\n";
     header += "end_header\n";
     header_written_ = true;
-    if (std::fwrite(header.data(), 1, header.size(), file_) != header.size()) {
-      return Errno("write");
-    }
+    if (absl::Status s = file_->Write(header); !s.ok()) return s;
     return absl::OkStatus();
   }
 
@@ -174,10 +146,9 @@ class PlyWriter : public PointWriter {
   }
 
   const std::string path_;
-  const std::string partial_;
   const Encoding encoding_;
   const bool swap_;
-  std::FILE* file_;  // null once finished
+  std::unique_ptr<PartialFile> file_;  // null once finished
   bool header_written_ = false;
   uint32_t fields_ = 0;
   size_t count_offset_ = 0;
@@ -194,12 +165,9 @@ class PlyWriter : public PointWriter {
 
 absl::StatusOr<std::unique_ptr<PointWriter>> OpenPlyWriter(const std::string& path,
                                                            const PlyWriterOptions& options) {
-  const std::string partial = path + ".partial";
-  std::FILE* file = std::fopen(partial.c_str(), "wb");
-  if (file == nullptr) {
-    return absl::InternalError(absl::StrCat("cannot create ", partial, ": ", std::strerror(errno)));
-  }
-  return std::make_unique<PlyWriter>(path, options, file);
+  absl::StatusOr<std::unique_ptr<PartialFile>> file = PartialFile::Create(path);
+  if (!file.ok()) return file.status();
+  return std::make_unique<PlyWriter>(path, options, *std::move(file));
 }
 
 }  // namespace scanforge
