@@ -1,9 +1,6 @@
 #include "common/formats/xyz/xyz_writer.h"
 
-#include <unistd.h>
-
 #include <Eigen/Geometry>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +10,7 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/string_view.h"
+#include "common/formats/partial_file.h"
 
 namespace scanforge {
 namespace {
@@ -21,10 +19,6 @@ constexpr size_t kFlushBytes = 1 << 20;
 // Metres. Bounds the fixed-point text of a coordinate (and keeps its 4 decimals meaningful).
 constexpr double kMaxCoordinate = 1e9;
 constexpr uint32_t kOptionalColumns = kFieldIntensity | kFieldColor;
-
-absl::Status Errno(absl::string_view what, const std::string& path) {
-  return absl::InternalError(absl::StrCat("cannot ", what, " ", path, ": ", std::strerror(errno)));
-}
 
 std::string FieldNames(uint32_t fields) {
   std::string names;
@@ -35,18 +29,11 @@ std::string FieldNames(uint32_t fields) {
 
 class XyzWriter final : public PointWriter {
  public:
-  XyzWriter(std::string path, std::FILE* file, const XyzWriterOptions& options)
+  XyzWriter(std::string path, std::unique_ptr<PartialFile> file, const XyzWriterOptions& options)
       : path_(std::move(path)),
-        partial_(path_ + ".partial"),
-        file_(file),
+        file_(std::move(file)),
         columns_(options.columns),
         separator_(options.separator) {}
-  ~XyzWriter() override {
-    if (file_ != nullptr) {
-      std::fclose(file_);
-      std::remove(partial_.c_str());
-    }
-  }
 
   absl::Status BeginScan(const ScanInfo& scan) override;
   absl::Status Write(const PointBlock& block) override;
@@ -56,8 +43,7 @@ class XyzWriter final : public PointWriter {
   absl::Status Flush();
 
   const std::string path_;
-  const std::string partial_;
-  std::FILE* file_;
+  std::unique_ptr<PartialFile> file_;  // null once finished
   std::optional<uint32_t> columns_;
   const char separator_;
   std::string buffer_;
@@ -69,9 +55,7 @@ class XyzWriter final : public PointWriter {
 };
 
 absl::Status XyzWriter::Flush() {
-  if (!buffer_.empty() && std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) {
-    return Errno("write", partial_);
-  }
+  if (absl::Status s = file_->Write(buffer_); !s.ok()) return s;
   buffer_.clear();
   return absl::OkStatus();
 }
@@ -149,20 +133,10 @@ absl::Status XyzWriter::Write(const PointBlock& block) {
 absl::Status XyzWriter::Finish() {
   if (file_ == nullptr) return absl::FailedPreconditionError(path_ + ": already finished");
   in_scan_ = false;
-  if (absl::Status s = Flush(); !s.ok()) return s;
-  if (std::fflush(file_) != 0 || ::fsync(fileno(file_)) != 0) return Errno("flush", partial_);
-  const int closed = std::fclose(file_);
-  file_ = nullptr;
-  if (closed != 0) {
-    std::remove(partial_.c_str());
-    return Errno("close", partial_);
-  }
-  if (std::rename(partial_.c_str(), path_.c_str()) != 0) {
-    const absl::Status status = Errno("rename to", path_);
-    std::remove(partial_.c_str());
-    return status;
-  }
-  return absl::OkStatus();
+  absl::Status status = Flush();
+  if (status.ok()) status = file_->Commit();
+  file_.reset();
+  return status;
 }
 
 }  // namespace
@@ -178,10 +152,9 @@ absl::StatusOr<std::unique_ptr<PointWriter>> OpenXyzWriter(const std::string& pa
     return absl::InvalidArgumentError(
         absl::StrCat(path, ": the optional columns are kFieldIntensity and kFieldColor"));
   }
-  const std::string partial = path + ".partial";
-  std::FILE* file = std::fopen(partial.c_str(), "wb");
-  if (file == nullptr) return Errno("create", partial);
-  return std::make_unique<XyzWriter>(path, file, options);
+  absl::StatusOr<std::unique_ptr<PartialFile>> file = PartialFile::Create(path);
+  if (!file.ok()) return file.status();
+  return std::make_unique<XyzWriter>(path, *std::move(file), options);
 }
 
 }  // namespace scanforge
