@@ -33,6 +33,15 @@ struct PointBlock {
 
   size_t size() const { return x.size(); }
   bool has(PointField field) const { return (fields & field) != 0; }
+  // Whether every column the fields promise has size() entries; writers refuse blocks that
+  // do not.
+  bool ColumnsConsistent() const {
+    const size_t n = size();
+    return y.size() == n && z.size() == n && (!has(kFieldIntensity) || intensity.size() == n) &&
+           (!has(kFieldColor) || (red.size() == n && green.size() == n && blue.size() == n)) &&
+           (!has(kFieldRowColumn) || (row.size() == n && column.size() == n)) &&
+           (!has(kFieldClassification) || classification.size() == n);
+  }
 
   // Empties every column and sets the fields the block will carry.
   void Reset(uint32_t new_fields) {

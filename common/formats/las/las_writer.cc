@@ -20,15 +20,6 @@ void Store(char* p, T value) {
   std::memcpy(p, &value, sizeof(T));
 }
 
-bool ColumnsMatch(const PointBlock& block) {
-  const size_t n = block.size();
-  return block.y.size() == n && block.z.size() == n &&
-         (!block.has(kFieldIntensity) || block.intensity.size() == n) &&
-         (!block.has(kFieldColor) ||
-          (block.red.size() == n && block.green.size() == n && block.blue.size() == n)) &&
-         (!block.has(kFieldClassification) || block.classification.size() == n);
-}
-
 class LasWriter : public PointWriter {
  public:
   LasWriter(const std::string& path, const LasWriterOptions& options,
@@ -54,7 +45,7 @@ class LasWriter : public PointWriter {
     if (!in_scan_) {
       return absl::FailedPreconditionError(absl::StrCat(path_, ": Write before BeginScan"));
     }
-    if (!ColumnsMatch(block)) {
+    if (!block.ColumnsConsistent()) {
       return absl::InvalidArgumentError(absl::StrCat(path_, ": scan '", scan_name_,
                                                      "': block columns differ from its ",
                                                      block.size(), " points"));

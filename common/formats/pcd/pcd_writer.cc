@@ -20,15 +20,6 @@ static_assert(std::endian::native == std::endian::little,
 // leading zeros as decimal).
 constexpr size_t kCountWidth = 20;
 
-bool ColumnsMatch(const PointBlock& block) {
-  const size_t n = block.size();
-  return block.y.size() == n && block.z.size() == n &&
-         (!block.has(kFieldIntensity) || block.intensity.size() == n) &&
-         (!block.has(kFieldColor) ||
-          (block.red.size() == n && block.green.size() == n && block.blue.size() == n)) &&
-         (!block.has(kFieldClassification) || block.classification.size() == n);
-}
-
 class PcdWriter : public PointWriter {
  public:
   PcdWriter(const std::string& path, const PcdWriterOptions& options,
@@ -54,7 +45,7 @@ class PcdWriter : public PointWriter {
     if (!in_scan_) {
       return absl::FailedPreconditionError(absl::StrCat(path_, ": Write before BeginScan"));
     }
-    if (!ColumnsMatch(block)) {
+    if (!block.ColumnsConsistent()) {
       return absl::InvalidArgumentError(absl::StrCat(path_, ": scan '", scan_name_,
                                                      "': block columns differ from its ",
                                                      block.size(), " points"));

@@ -20,15 +20,6 @@ using Encoding = PlyWriterOptions::Encoding;
 // leading zeros as decimal).
 constexpr size_t kCountWidth = 20;
 
-bool ColumnsMatch(const PointBlock& block) {
-  const size_t n = block.size();
-  return block.y.size() == n && block.z.size() == n &&
-         (!block.has(kFieldIntensity) || block.intensity.size() == n) &&
-         (!block.has(kFieldColor) ||
-          (block.red.size() == n && block.green.size() == n && block.blue.size() == n)) &&
-         (!block.has(kFieldClassification) || block.classification.size() == n);
-}
-
 class PlyWriter : public PointWriter {
  public:
   PlyWriter(const std::string& path, const PlyWriterOptions& options,
@@ -58,7 +49,7 @@ class PlyWriter : public PointWriter {
     if (!in_scan_) {
       return absl::FailedPreconditionError(absl::StrCat(path_, ": Write before BeginScan"));
     }
-    if (!ColumnsMatch(block)) {
+    if (!block.ColumnsConsistent()) {
       return absl::InvalidArgumentError(absl::StrCat(path_, ": scan '", scan_name_,
                                                      "': block columns differ from its ",
                                                      block.size(), " points"));

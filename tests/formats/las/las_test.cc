@@ -14,6 +14,7 @@
 #include "common/formats/las/las_writer.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "tests/formats/testing/single_cloud.h"
 #include "tests/testing/temp_dir.h"
 
 namespace scanforge {
@@ -23,46 +24,8 @@ using ::testing::HasSubstr;
 
 const std::string kData = std::string(SCANFORGE_SHARED_DATA) + "/las/";
 
-struct Cloud {
-  ScanInfo scan;
-  PointBlock points;
-};
-
-void Append(const PointBlock& from, PointBlock* to) {
-  auto add = [](const auto& a, auto& b) { b.insert(b.end(), a.begin(), a.end()); };
-  add(from.x, to->x);
-  add(from.y, to->y);
-  add(from.z, to->z);
-  add(from.intensity, to->intensity);
-  add(from.red, to->red);
-  add(from.green, to->green);
-  add(from.blue, to->blue);
-  add(from.classification, to->classification);
-}
-
-// The one scan of a LAS input, read in blocks of `block_size` points.
 absl::StatusOr<Cloud> ReadAll(std::unique_ptr<ByteSource> source, size_t block_size = 1000) {
-  absl::StatusOr<std::unique_ptr<PointReader>> reader = OpenLasReader(std::move(source));
-  if (!reader.ok()) return reader.status();
-  absl::StatusOr<std::optional<ScanInfo>> scan = (*reader)->NextScan();
-  if (!scan.ok()) return scan.status();
-  if (!scan->has_value()) return absl::InternalError("no scan");
-  Cloud cloud;
-  cloud.scan = **scan;
-  cloud.points.Reset(cloud.scan.fields);
-  PointBlock block;
-  while (true) {
-    absl::StatusOr<size_t> n = (*reader)->Read(block_size, &block);
-    if (!n.ok()) return n.status();
-    if (*n == 0) break;
-    EXPECT_EQ(block.size(), *n);
-    EXPECT_EQ(block.fields, cloud.scan.fields);
-    Append(block, &cloud.points);
-  }
-  absl::StatusOr<std::optional<ScanInfo>> next = (*reader)->NextScan();
-  if (!next.ok()) return next.status();
-  EXPECT_FALSE(next->has_value()) << "LAS holds one scan";
-  return cloud;
+  return ReadSingleCloud(OpenLasReader(std::move(source)), block_size);
 }
 
 absl::StatusOr<Cloud> ReadFile(const std::string& path) {
@@ -73,13 +36,6 @@ absl::StatusOr<Cloud> ReadFile(const std::string& path) {
 
 absl::StatusOr<Cloud> ReadBytes(std::string bytes) {
   return ReadAll(MemorySource(std::move(bytes), "test.las"));
-}
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
 }
 
 template <typename T>
@@ -533,7 +489,7 @@ TEST_P(LasRoundTripTest, PointsComeBackWithinScale) {
   }
   PointBlock want;
   want.Reset(fields);
-  for (const PointBlock& block : blocks) Append(block, &want);
+  for (const PointBlock& block : blocks) AppendPoints(block, &want);
 
   absl::StatusOr<Cloud> cloud = ReadFile(path);
   ASSERT_TRUE(cloud.ok()) << cloud.status();

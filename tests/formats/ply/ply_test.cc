@@ -13,6 +13,7 @@
 #include "common/formats/ply/ply_writer.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "tests/formats/testing/single_cloud.h"
 #include "tests/testing/temp_dir.h"
 
 namespace scanforge {
@@ -23,45 +24,8 @@ using Encoding = PlyWriterOptions::Encoding;
 
 const std::string kData = SCANFORGE_PLY_DATA;
 
-struct Cloud {
-  ScanInfo scan;
-  PointBlock points;
-};
-
-void Append(const PointBlock& from, PointBlock* to) {
-  auto add = [](const auto& a, auto& b) { b.insert(b.end(), a.begin(), a.end()); };
-  add(from.x, to->x);
-  add(from.y, to->y);
-  add(from.z, to->z);
-  add(from.intensity, to->intensity);
-  add(from.red, to->red);
-  add(from.green, to->green);
-  add(from.blue, to->blue);
-  add(from.classification, to->classification);
-}
-
 absl::StatusOr<Cloud> ReadAll(std::unique_ptr<ByteSource> source, size_t block_size = 100) {
-  absl::StatusOr<std::unique_ptr<PointReader>> reader = OpenPlyReader(std::move(source));
-  if (!reader.ok()) return reader.status();
-  absl::StatusOr<std::optional<ScanInfo>> scan = (*reader)->NextScan();
-  if (!scan.ok()) return scan.status();
-  if (!scan->has_value()) return absl::InternalError("no scan");
-  Cloud cloud;
-  cloud.scan = **scan;
-  cloud.points.Reset(cloud.scan.fields);
-  PointBlock block;
-  while (true) {
-    absl::StatusOr<size_t> n = (*reader)->Read(block_size, &block);
-    if (!n.ok()) return n.status();
-    if (*n == 0) break;
-    EXPECT_EQ(block.size(), *n);
-    EXPECT_LE(*n, block_size);
-    Append(block, &cloud.points);
-  }
-  absl::StatusOr<std::optional<ScanInfo>> next = (*reader)->NextScan();
-  if (!next.ok()) return next.status();
-  EXPECT_FALSE(next->has_value()) << "PLY holds one scan";
-  return cloud;
+  return ReadSingleCloud(OpenPlyReader(std::move(source)), block_size);
 }
 
 absl::StatusOr<Cloud> ReadFile(const std::string& path) {
@@ -72,13 +36,6 @@ absl::StatusOr<Cloud> ReadFile(const std::string& path) {
 
 absl::StatusOr<Cloud> ReadText(std::string bytes) {
   return ReadAll(MemorySource(std::move(bytes), "test.ply"));
-}
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
 }
 
 // Binary values in either byte order, for hand-built files.
@@ -392,7 +349,7 @@ TEST_P(PlyRoundTripTest, PointsComeBackExactly) {
   }
   PointBlock want;
   want.Reset(fields);
-  for (const PointBlock& block : blocks) Append(block, &want);
+  for (const PointBlock& block : blocks) AppendPoints(block, &want);
   absl::StatusOr<Cloud> cloud = ReadFile(path);
   ASSERT_TRUE(cloud.ok()) << cloud.status();
   EXPECT_EQ(cloud->scan.name, "cloud");
