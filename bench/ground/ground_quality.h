@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "absl/status/statusor.h"
 #include "common/store/store.h"
@@ -35,6 +36,36 @@ struct Confusion {
   double accuracy() const;
 };
 
+// Where a segmentation's strict mistakes lie: by height above the true floor and by horizontal
+// distance to the nearest surface of something standing on it (a scene triangle other than
+// floor, ramp or ceiling, cut to its part within kFootBand of the floor). Separates a wall's or
+// a box's foot (within range noise of both) from noise on open floor and from lifted surfaces.
+struct ErrorBreakdown {
+  // Upper bin edges (m); a last bin holds everything beyond.
+  static constexpr std::array<double, 8> kHeightEdges = {-0.002, 0,     0.001, 0.002,
+                                                         0.003,  0.005, 0.01,  0.02};
+  static constexpr std::array<double, 8> kDistanceEdges = {0.0005, 0.001, 0.002, 0.005,
+                                                           0.01,   0.02,  0.05,  0.1};
+  static constexpr size_t kHeightBins = kHeightEdges.size() + 1;
+  static constexpr size_t kDistanceBins = kDistanceEdges.size() + 1;
+  static constexpr double kFootBand = 0.05;
+
+  // Strict false positives by label (simulate::Label values) and bin, and all of them by height
+  // and distance together.
+  std::array<std::array<uint64_t, kHeightBins>, 32> false_positive_by_height{};
+  std::array<std::array<uint64_t, kDistanceBins>, 32> false_positive_by_distance{};
+  std::array<std::array<uint64_t, kDistanceBins>, kHeightBins> false_positive{};
+  // Floor and ramp points by distance, and those not taken for ground: what a rule near
+  // surfaces costs in recall.
+  std::array<uint64_t, kDistanceBins> ground_by_distance{};
+  std::array<uint64_t, kDistanceBins> ground_lost_by_distance{};
+
+  // `height` above the true floor, `distance` to the nearest surface (m, infinity for none near).
+  void Add(bool truth, uint8_t label, PointVerdict verdict, double height, double distance);
+  // The tables as text, one row per line, heights and distances in mm.
+  std::string Format() const;
+};
+
 // The height grid against the true floor, on cells with data where the floor is exposed.
 struct GridError {
   int64_t cells = 0;
@@ -52,6 +83,7 @@ struct GroundQuality {
   // Taking any point within kSurfaceTolerance of the true floor for floor, as a hand labeller
   // would: within the scanner's noise no method can tell a wall's foot from the floor beside it.
   Confusion tolerant;
+  ErrorBreakdown breakdown;
   GridError grid;
   // Points the segmentation got wrong, where and why (kept when keep_lost is set): ground
   // points lost (verdict != kGround) and other points taken for ground (verdict == kGround).

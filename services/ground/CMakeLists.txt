@@ -12,7 +12,7 @@ add_library(scanforge_ground STATIC
   virtual_point_filter.cc
   virtual_points.cc
 )
-target_link_libraries(scanforge_ground PUBLIC scanforge_proto scanforge_survey scanforge_util
+target_link_libraries(scanforge_ground PUBLIC scanforge_ground_raster scanforge_proto scanforge_survey scanforge_util
   Eigen3::Eigen absl::status absl::statusor absl::strings absl::str_format absl::flat_hash_map
   absl::flat_hash_set absl::synchronization Threads::Threads)
 # The neighbourhood loops of phases 4 and 5 are most of the run time; -O3 vectorises them, and
@@ -21,6 +21,7 @@ target_compile_options(scanforge_ground PRIVATE -O3)
 set_source_files_properties(normal_filter.cc PROPERTIES COMPILE_OPTIONS
   "-fassociative-math;-fno-signed-zeros;-fno-trapping-math")
 
+add_subdirectory(raster)
 add_subdirectory(fill)
 add_subdirectory(analysis)
 add_subdirectory(job)

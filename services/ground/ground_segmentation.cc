@@ -100,7 +100,8 @@ absl::StatusOr<std::unique_ptr<GroundSegmentation>> GroundSegmentation::Create(
       new GroundSegmentation(survey, options, *std::move(cache)));
 }
 
-absl::StatusOr<GroundResult> GroundSegmentation::Run(const GroundMonitor& monitor) {
+absl::StatusOr<GroundResult> GroundSegmentation::Run(const GroundMonitor& monitor,
+                                                     const std::string& grid_path) {
   GroundResult result;
   for (const v1::TileSummary& tile : survey_->record().tiles()) {
     result.survey_points += tile.point_count();
@@ -111,7 +112,7 @@ absl::StatusOr<GroundResult> GroundSegmentation::Run(const GroundMonitor& monito
     if (absl::Status s = CheckStop(monitor); !s.ok()) return s;
     if (absl::Status s = (this->*phase)(monitor, result); !s.ok()) return s;
   }
-  if (absl::Status s = Rasterize(result); !s.ok()) return s;
+  if (absl::Status s = Rasterize(grid_path, result); !s.ok()) return s;
   return result;
 }
 
@@ -330,10 +331,10 @@ void GroundSegmentation::WarnUnreached(uint64_t kept, GroundResult& result) cons
       unreached, kept, 100.0 * unreached / kept, absl::StrJoin(where, "; ")));
 }
 
-absl::Status GroundSegmentation::Rasterize(GroundResult& result) {
+absl::Status GroundSegmentation::Rasterize(const std::string& grid_path, GroundResult& result) {
   GroundPhase& phase = result.phases.emplace_back(GroundPhase{"height_grid"});
   PhaseTimer timer(phase);
-  // Framed by the extent of the tiles that hold ground, filled in one pass over them.
+  // Framed by the extent of the tiles that hold ground, written one tile's window at a time.
   double min_x = std::numeric_limits<double>::infinity(), min_y = min_x;
   double max_x = -min_x, max_y = -min_x;
   std::vector<GroundTileState*> ground_tiles;
@@ -344,32 +345,41 @@ absl::Status GroundSegmentation::Rasterize(GroundResult& result) {
     min_y = std::min(min_y, state->min_y), max_y = std::max(max_y, state->max_y);
   }
   phase.points_in = result.ground_candidates;
-  if (ground_tiles.empty()) return absl::OkStatus();
   const double res = options_.grid_resolution;
   GridFrame frame;
   frame.resolution = res;
-  frame.origin_x = std::floor(min_x / res) * res;
-  frame.origin_y = std::floor(min_y / res) * res;
-  frame.width = static_cast<int>(std::floor((max_x - frame.origin_x) / res)) + 1;
-  frame.height = static_cast<int>(std::floor((max_y - frame.origin_y) / res)) + 1;
+  if (!ground_tiles.empty()) {
+    frame.origin_x = std::floor(min_x / res) * res;
+    frame.origin_y = std::floor(min_y / res) * res;
+    frame.width = static_cast<int>(std::floor((max_x - frame.origin_x) / res)) + 1;
+    frame.height = static_cast<int>(std::floor((max_y - frame.origin_y) / res)) + 1;
+  }
   if (frame.cells() > kMaxGridCells) {
     return absl::InvalidArgumentError(absl::StrCat("grid_resolution: ", res, " m gives ",
                                                    frame.cells(),
                                                    " cells over the floor; use a coarser grid"));
   }
-  result.heights = HeightGrid(frame);
-  HeightGrid& grid = result.heights;
+  absl::StatusOr<std::unique_ptr<GridFile>> file = GridFile::Create(grid_path, frame);
+  if (!file.ok()) return file.status();
+  result.grid = frame;
   uint64_t cells = 0;
   for (GroundTileState* state : ground_tiles) {
     absl::StatusOr<std::shared_ptr<const CandidateTile>> tile = cache_->Get(state->coord);
     if (!tile.ok()) return tile.status();
     const CandidateTile& t = **tile;
+    // The tile's cells, read back first: a cell on the tile's edge may hold a neighbour's point.
+    const int col0 = std::clamp(frame.ColumnOf(state->min_x), 0, frame.width - 1);
+    const int row0 = std::clamp(frame.RowOf(state->min_y), 0, frame.height - 1);
+    const int cols = std::clamp(frame.ColumnOf(state->max_x), 0, frame.width - 1) - col0 + 1;
+    const int rows = std::clamp(frame.RowOf(state->max_y), 0, frame.height - 1) - row0 + 1;
+    absl::StatusOr<HeightGrid> window = ReadWindow(**file, col0, row0, cols, rows);
+    if (!window.ok()) return window.status();
     for (uint32_t i = 0; i < t.size(); ++i) {
       if (!state->member.Test(i)) continue;
       const float z = t.z[i];
-      const int col = std::clamp(frame.ColumnOf(t.WorldX(i)), 0, frame.width - 1);
-      const int row = std::clamp(frame.RowOf(t.WorldY(i)), 0, frame.height - 1);
-      float& cell = grid.at(col, row);
+      const int col = std::clamp(frame.ColumnOf(t.WorldX(i)) - col0, 0, cols - 1);
+      const int row = std::clamp(frame.RowOf(t.WorldY(i)) - row0, 0, rows - 1);
+      float& cell = window->at(col, row);
       // The lowest point: moving objects on the floor only ever lift a cell (§3.3.5).
       if (std::isnan(cell)) {
         ++cells;
@@ -377,6 +387,9 @@ absl::Status GroundSegmentation::Rasterize(GroundResult& result) {
       } else {
         cell = std::min(cell, z);
       }
+    }
+    if (absl::Status s = (*file)->WriteWindow(*window, col0, row0, 0, 0, cols, rows); !s.ok()) {
+      return s;
     }
   }
   phase.points_out = cells;

@@ -15,6 +15,7 @@
 #include "services/ground/ground_options.h"
 #include "services/ground/ground_tiles.h"
 #include "services/ground/height_grid.h"
+#include "services/ground/raster/grid_file.h"
 #include "services/ground/region_grow.h"
 
 namespace scanforge {
@@ -43,7 +44,7 @@ struct GroundResult {
   uint64_t points_in_volume = 0;   // phase 3 before down-sampling (thesis Fig. 3.17, B1)
   uint64_t crease_points = 0;      // phase 4: kept by the crease refit
   uint64_t ground_candidates = 0;  // down-sampled points in R
-  HeightGrid heights;              // phase 6 before gap filling: the lowest ground point per cell
+  GridFrame grid;  // phase 6's raster (written to Run's grid_path); empty: no ground
   std::vector<std::string> warnings;
 };
 
@@ -70,8 +71,10 @@ class GroundSegmentation {
                                                                     const GroundOptions& options,
                                                                     const std::string& scratch_dir);
 
-  // Phases 1-6 (the grid unfilled). Errors name the scans when no virtual point survives.
-  absl::StatusOr<GroundResult> Run(const GroundMonitor& monitor);
+  // Phases 1-6. Phase 6 writes the lowest ground point of each cell, unfilled (NaN elsewhere),
+  // as a GridFile at `grid_path`, framed by GroundResult::grid, one tile at a time. Errors name
+  // the scans when no virtual point survives.
+  absl::StatusOr<GroundResult> Run(const GroundMonitor& monitor, const std::string& grid_path);
 
   // After Run: every stored point with its verdict, block by block (the survey read again, on
   // `threads` threads; `visit` is called by one thread at a time, in no particular tile order).
@@ -86,7 +89,7 @@ class GroundSegmentation {
   absl::Status CoarseSegmentation(const GroundMonitor& monitor, GroundResult& result);
   absl::Status FilterNormals(const GroundMonitor& monitor, GroundResult& result);
   absl::Status GrowGround(const GroundMonitor& monitor, GroundResult& result);
-  absl::Status Rasterize(GroundResult& result);
+  absl::Status Rasterize(const std::string& grid_path, GroundResult& result);
   void WarnUnreached(uint64_t kept, GroundResult& result) const;
   // Every tile with candidates, those whose whole tile is in memory first.
   std::vector<GroundTileState*> ResidentFirst() const;

@@ -53,6 +53,7 @@ TEST(GroundQualityTest, SimulatedWarehouse) {
                 static_cast<unsigned long long>(c.false_positive_by_label[label]),
                 static_cast<unsigned long long>(c.false_negative_by_label[label]));
   }
+  std::printf("%s\n", quality->breakdown.Format().c_str());
   for (const std::string& w : quality->result.warnings) std::printf("  warning: %s\n", w.c_str());
   if (const char* dump = std::getenv("GROUND_DUMP"); dump != nullptr) {
     // Where the mistakes are, 2 cm pixels: lost floor points red (normals) or blue (not

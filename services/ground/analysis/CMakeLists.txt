@@ -7,6 +7,6 @@ add_library(scanforge_ground_analysis STATIC
   map_render.cc
 )
 target_include_directories(scanforge_ground_analysis SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(scanforge_ground_analysis PUBLIC scanforge_ground ${OpenCV_LIBS}
+target_link_libraries(scanforge_ground_analysis PUBLIC scanforge_ground scanforge_ground_raster ${OpenCV_LIBS}
   Eigen3::Eigen protobuf::libprotobuf absl::status absl::statusor absl::strings
   absl::str_format)

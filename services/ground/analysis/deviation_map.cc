@@ -5,6 +5,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "absl/strings/str_cat.h"
+#include "common/util/parallel_for.h"
+#include "services/ground/raster/grid_blocks.h"
+
 namespace scanforge {
 
 int DeviationWindowHalfCells(const GridFrame& frame, double window_m) {
@@ -68,6 +72,26 @@ HeightGrid DeviationMap(const HeightGrid& heights, double window_m) {
     }
   }
   return out;
+}
+
+absl::Status DeviationMapTiled(const GridSource& heights, GridFile& out, double window_m,
+                               int threads, int block_cells) {
+  const GridFrame& frame = heights.frame();
+  if (!(out.frame() == frame)) {
+    return absl::InvalidArgumentError(absl::StrCat(out.path(), ": not the height grid's frame"));
+  }
+  const int half = DeviationWindowHalfCells(frame, window_m);
+  const std::vector<GridBlock> blocks = GridBlocks(frame, std::max(1, block_cells));
+  return ParallelFor(blocks.size(), threads, [&](size_t i) -> absl::Status {
+    const GridBlock& block = blocks[i];
+    const GridBlock window = WithHalo(block, half, frame);
+    absl::StatusOr<HeightGrid> cells =
+        ReadWindow(heights, window.col0, window.row0, window.cols, window.rows);
+    if (!cells.ok()) return cells.status();
+    const HeightGrid deviation = DeviationMap(*cells, window_m);
+    return out.WriteWindow(deviation, window.col0, window.row0, block.col0 - window.col0,
+                           block.row0 - window.row0, block.cols, block.rows);
+  });
 }
 
 }  // namespace scanforge

@@ -1,7 +1,10 @@
 #ifndef SCANFORGE_SERVICES_GROUND_ANALYSIS_DEVIATION_MAP_H_
 #define SCANFORGE_SERVICES_GROUND_ANALYSIS_DEVIATION_MAP_H_
 
+#include "absl/status/status.h"
 #include "services/ground/height_grid.h"
+#include "services/ground/raster/grid_file.h"
+#include "services/ground/raster/grid_source.h"
 
 namespace scanforge {
 
@@ -22,6 +25,12 @@ int DeviationWindowHalfCells(const GridFrame& frame, double window_m);
 // the band of rows the current window needs. Heights are re-centred on one of them before summing
 // so that a floor at 300 m above datum loses no sub-millimetre precision.
 HeightGrid DeviationMap(const HeightGrid& heights, double window_m = kDefaultDeviationWindowM);
+
+// DeviationMap of a grid too large to hold, into `out` (same frame), block by block on `threads`
+// threads: each block is read with the window's half width around it, so every cell sees the same
+// window as on the whole grid. Holds `threads` × (block_cells + window)² cells.
+absl::Status DeviationMapTiled(const GridSource& heights, GridFile& out, double window_m,
+                               int threads, int block_cells = 1024);
 
 }  // namespace scanforge
 

@@ -6,6 +6,7 @@
 
 #include "absl/status/statusor.h"
 #include "services/ground/height_grid.h"
+#include "services/ground/raster/grid_source.h"
 
 namespace scanforge {
 
@@ -51,22 +52,38 @@ struct DeviationRegion {
   double worst_deviation_m = 0;
 };
 
-// Groups marked cells (marked[row * width + col] != 0) into clusters: two marked cells are in the
-// same cluster when a chain of marked cells connects them in which consecutive cells' clearance
-// (see DeviationRegionOptions::merge_distance_m) is at most `merge_distance_m`; a clearance of 0
-// means 8-connectivity. Implemented as a dilation by a square of (gap + 1) cells followed by
-// 8-connected labelling, which realises exactly that rule. Returns one label per cell (0 for
-// unmarked cells, 1..count otherwise) and sets *count.
-std::vector<int32_t> ClusterCells(const GridFrame& frame, const std::vector<uint8_t>& marked,
-                                  double merge_distance_m, int* count);
+// Marked cells [col_begin, col_end) of one row of a GridFrame.
+struct CellRun {
+  int row = 0;
+  int col_begin = 0;
+  int col_end = 0;
+};
+
+// Groups runs of marked cells into clusters: two marked cells are in the same cluster when a chain
+// of marked cells connects them in which consecutive cells' clearance (see
+// DeviationRegionOptions::merge_distance_m) is at most `merge_distance_m`; a clearance of 0 means
+// 8-connectivity. The clearance is counted in whole cells of `frame` (the largest number of cells
+// within `merge_distance_m`, at most 4096). `runs` must be ordered by row, then by column, not
+// overlap, and number fewer than 2^31. Returns the cluster of each run, numbered 0, 1, … in the
+// order of the clusters' first runs, and sets *count. A union-find over the runs in which each run
+// looks back only gap + 1 rows: memory the returned int32 per run (never a label per cell), time
+// O(runs × (gap + 2) + pairs of runs within clearance).
+std::vector<int32_t> ClusterRuns(const GridFrame& frame, const std::vector<CellRun>& runs,
+                                 double merge_distance_m, int* count);
+
+// Extends the cell range of `box` to cover `run` (runs in row-major order); an empty box
+// (max_col < min_col) becomes the run's.
+void ExtendCellRange(CellBox& box, const CellRun& run);
 
 // The cell box of cells [min_col, max_col] × [min_row, max_row] with its world rectangle.
 CellBox MakeCellBox(const GridFrame& frame, int min_col, int min_row, int max_col, int max_row);
 
 // Finds the regions of a deviation map (see DeviationMap) where |deviation| exceeds the tolerance.
-// InvalidArgument for negative or non-finite options.
+// Reads `deviation` in bands of full rows and keeps the out-of-tolerance cells as row runs with
+// their statistics: memory O(width × 256 rows + number of runs), independent of the grid's height.
+// InvalidArgument for negative or non-finite options; a read error of the source as it is.
 absl::StatusOr<std::vector<DeviationRegion>> FindDeviationRegions(
-    const HeightGrid& deviation, const DeviationRegionOptions& options = {});
+    const GridSource& deviation, const DeviationRegionOptions& options = {});
 
 }  // namespace scanforge
 

@@ -7,7 +7,6 @@
 #include <charconv>
 #include <cmath>
 #include <map>
-#include <unordered_map>
 #include <utility>
 
 #include "absl/strings/ascii.h"
@@ -111,13 +110,65 @@ std::vector<double> CheckDistances(const LimitTable& table, const FlatnessOption
   return distances;
 }
 
-// The height of the cell containing (x, y); NaN outside the grid or without data.
-double HeightAt(const HeightGrid& grid, double x, double y) {
-  const GridFrame& f = grid.frame();
-  const double col = std::floor((x - f.origin_x) / f.resolution);
-  const double row = std::floor((y - f.origin_y) / f.resolution);
-  if (!(col >= 0 && row >= 0 && col < f.width && row < f.height)) return std::nan("");
-  return grid.at(static_cast<int>(col), static_cast<int>(row));
+// The side of the windows read from the height grid: a lane's samples are fetched in windows of
+// at most kBlockCells × kBlockCells cells, the floor's column profiles in bands of kBlockCells
+// columns read kBlockCells rows at a time.
+constexpr int kBlockCells = 256;
+
+// The cell containing `p`; false outside the frame.
+bool CellAt(const GridFrame& f, const Eigen::Vector2d& p, int* col, int* row) {
+  const double c = std::floor((p.x() - f.origin_x) / f.resolution);
+  const double r = std::floor((p.y() - f.origin_y) / f.resolution);
+  if (!(c >= 0 && r >= 0 && c < f.width && r < f.height)) return false;
+  *col = static_cast<int>(c);
+  *row = static_cast<int>(r);
+  return true;
+}
+
+// The heights of the cells containing `points` (NaN outside the grid or without data). Each stretch
+// of consecutive points whose cells fit in a kBlockCells square is fetched as one window: a lane's
+// samples are a resolution apart, so a window serves about kBlockCells of them.
+absl::Status SampleHeights(const GridSource& source, const std::vector<Eigen::Vector2d>& points,
+                           std::vector<double>& z) {
+  const GridFrame& frame = source.frame();
+  z.assign(points.size(), std::nan(""));
+  std::vector<float> window;
+  for (size_t begin = 0; begin < points.size();) {
+    int min_col = 0, min_row = 0, max_col = -1, max_row = -1;
+    size_t end = begin;
+    for (; end < points.size(); ++end) {
+      int col = 0, row = 0;
+      if (!CellAt(frame, points[end], &col, &row)) continue;
+      if (max_col < min_col) {
+        min_col = max_col = col;
+        min_row = max_row = row;
+        continue;
+      }
+      if (std::max(max_col, col) - std::min(min_col, col) >= kBlockCells ||
+          std::max(max_row, row) - std::min(min_row, row) >= kBlockCells) {
+        break;
+      }
+      min_col = std::min(min_col, col);
+      max_col = std::max(max_col, col);
+      min_row = std::min(min_row, row);
+      max_row = std::max(max_row, row);
+    }
+    if (max_col >= min_col) {
+      const int cols = max_col - min_col + 1;
+      const int rows = max_row - min_row + 1;
+      window.resize(static_cast<size_t>(cols) * rows);
+      if (absl::Status s = source.Read(min_col, min_row, cols, rows, window.data()); !s.ok()) {
+        return s;
+      }
+      for (size_t i = begin; i < end; ++i) {
+        int col = 0, row = 0;
+        if (!CellAt(frame, points[i], &col, &row)) continue;
+        z[i] = window[static_cast<size_t>(row - min_row) * cols + (col - min_col)];
+      }
+    }
+    begin = end;
+  }
+  return absl::OkStatus();
 }
 
 bool Worse(const FlatnessFinding& candidate, const FlatnessFinding& current) {
@@ -461,7 +512,7 @@ ProfileFlatness CheckProfile(const std::vector<double>& heights, double spacing_
   return result;
 }
 
-absl::StatusOr<std::vector<LaneFlatnessReport>> CheckLaneFlatness(const HeightGrid& heights,
+absl::StatusOr<std::vector<LaneFlatnessReport>> CheckLaneFlatness(const GridSource& heights,
                                                                   const LimitTable& table,
                                                                   const std::vector<Lane>& lanes,
                                                                   const FlatnessOptions& options) {
@@ -505,18 +556,18 @@ absl::StatusOr<std::vector<LaneFlatnessReport>> CheckLaneFlatness(const HeightGr
       normal[m] = Eigen::Vector2d(-direction.y(), direction.x());
     }
 
-    std::vector<double> z(n);
+    std::vector<Eigen::Vector2d> track_points(n);
+    std::vector<double> z;
     for (int track = 0; track < options.tracks_per_lane; ++track) {
       const double offset =
           options.tracks_per_lane == 1
               ? 0.0
               : lane.width_m * (-0.5 + static_cast<double>(track) / (options.tracks_per_lane - 1));
-      for (int m = 0; m < n; ++m) {
-        const Eigen::Vector2d p = centre[m] + offset * normal[m];
-        z[m] = HeightAt(heights, p.x(), p.y());
-        ++report.samples;
-        if (!Finite(z[m])) ++report.samples_without_data;
-      }
+      for (int m = 0; m < n; ++m) track_points[m] = centre[m] + offset * normal[m];
+      if (absl::Status s = SampleHeights(heights, track_points, z); !s.ok()) return s;
+      report.samples += n;
+      report.samples_without_data +=
+          std::count_if(z.begin(), z.end(), [](double h) { return !Finite(h); });
       ForEachCheck(
           z.data(), n, spacing, table, distances, options.lane_start_step_fraction,
           [&](int start, int end, int worst, double distance, double deviation, double allowed) {
@@ -530,9 +581,9 @@ absl::StatusOr<std::vector<LaneFlatnessReport>> CheckLaneFlatness(const HeightGr
             w.deviation_m = deviation;
             w.allowed_m = allowed;
             w.excess_m = excess;
-            w.start = centre[start] + offset * normal[start];
-            w.end = centre[end] + offset * normal[end];
-            w.worst = centre[worst] + offset * normal[worst];
+            w.start = track_points[start];
+            w.end = track_points[end];
+            w.worst = track_points[worst];
             w.station_m = worst * spacing;
             w.offset_m = offset;
           });
@@ -543,7 +594,7 @@ absl::StatusOr<std::vector<LaneFlatnessReport>> CheckLaneFlatness(const HeightGr
   return reports;
 }
 
-absl::StatusOr<FloorFlatnessReport> CheckFloorFlatness(const HeightGrid& heights,
+absl::StatusOr<FloorFlatnessReport> CheckFloorFlatness(const GridSource& heights,
                                                        const LimitTable& table,
                                                        const FlatnessOptions& options) {
   if (absl::Status status = ValidateLimitTable(table); !status.ok()) return status;
@@ -557,21 +608,18 @@ absl::StatusOr<FloorFlatnessReport> CheckFloorFlatness(const HeightGrid& heights
     FlatnessFinding worst;
     int64_t failed_checks = 0;
   };
-  std::unordered_map<int64_t, CellMark> marks;
+  // By row-major cell index, so that the marked cells come out sorted into runs.
+  std::map<int64_t, CellMark> marks;
   FloorFlatnessReport report;
 
-  // One profile along a row (along_rows) or a column; `line` is the row or column index.
-  std::vector<double> z;
-  auto check_line = [&](bool along_rows, int line) {
-    const int n = along_rows ? frame.width : frame.height;
-    z.resize(n);
-    for (int j = 0; j < n; ++j) z[j] = along_rows ? heights.at(j, line) : heights.at(line, j);
+  // One profile z[0..n) along row `line` (along_rows) or column `line`.
+  auto check_line = [&](const double* z, int n, bool along_rows, int line) {
     auto xy = [&](int j) {
       return along_rows ? Eigen::Vector2d(frame.CenterX(j), frame.CenterY(line))
                         : Eigen::Vector2d(frame.CenterX(line), frame.CenterY(j));
     };
     ForEachCheck(
-        z.data(), n, frame.resolution, table, distances, options.floor_start_step_fraction,
+        z, n, frame.resolution, table, distances, options.floor_start_step_fraction,
         [&](int start, int end, int worst, double distance, double deviation, double allowed) {
           ++report.checks;
           FlatnessFinding finding;
@@ -595,44 +643,80 @@ absl::StatusOr<FloorFlatnessReport> CheckFloorFlatness(const HeightGrid& heights
           if (Worse(finding, mark.worst)) mark.worst = finding;
         });
   };
-  for (int row = step / 2; row < frame.height; row += step) check_line(true, row);
-  for (int col = step / 2; col < frame.width; col += step) check_line(false, col);
+
+  std::vector<float> window(static_cast<size_t>(frame.width));
+  std::vector<double> z(static_cast<size_t>(frame.width));
+  for (int row = step / 2; row < frame.height; row += step) {
+    if (absl::Status s = heights.Read(0, row, frame.width, 1, window.data()); !s.ok()) return s;
+    std::copy(window.begin(), window.end(), z.begin());
+    check_line(z.data(), frame.width, true, row);
+  }
+  // The column profiles a band of kBlockCells columns at a time, in column order as the rows are.
+  std::vector<double> profiles;
+  for (int first = step / 2; first < frame.width;) {
+    const int columns = (std::min(frame.width, first + kBlockCells) - 1 - first) / step + 1;
+    const int span = (columns - 1) * step + 1;
+    profiles.resize(static_cast<size_t>(columns) * frame.height);
+    for (int row0 = 0; row0 < frame.height; row0 += kBlockCells) {
+      const int rows = std::min(kBlockCells, frame.height - row0);
+      window.resize(static_cast<size_t>(span) * rows);
+      if (absl::Status s = heights.Read(first, row0, span, rows, window.data()); !s.ok()) return s;
+      for (int k = 0; k < columns; ++k) {
+        for (int r = 0; r < rows; ++r) {
+          profiles[static_cast<size_t>(k) * frame.height + row0 + r] =
+              window[static_cast<size_t>(r) * span + k * step];
+        }
+      }
+    }
+    for (int k = 0; k < columns; ++k) {
+      check_line(profiles.data() + static_cast<size_t>(k) * frame.height, frame.height, false,
+                 first + k * step);
+    }
+    first += columns * step;
+  }
   report.pass = report.failed_checks == 0;
   if (marks.empty()) return report;
 
-  std::vector<uint8_t> marked(static_cast<size_t>(frame.cells()), 0);
-  for (const auto& [index, mark] : marks) marked[static_cast<size_t>(index)] = 1;
-  int count = 0;
-  const std::vector<int32_t> labels = ClusterCells(frame, marked, options.merge_distance_m, &count);
-  std::vector<FlatnessRegion> regions(static_cast<size_t>(count));
+  std::vector<CellRun> runs;
   for (const auto& [index, mark] : marks) {
-    FlatnessRegion& region = regions[labels[static_cast<size_t>(index)] - 1];
-    const int col = static_cast<int>(index % frame.width);
     const int row = static_cast<int>(index / frame.width);
-    if (region.cell_count == 0) {
-      region.box = MakeCellBox(frame, col, row, col, row);
+    const int col = static_cast<int>(index % frame.width);
+    if (!runs.empty() && runs.back().row == row && runs.back().col_end == col) {
+      ++runs.back().col_end;
     } else {
-      region.box =
-          MakeCellBox(frame, std::min(region.box.min_col, col), std::min(region.box.min_row, row),
-                      std::max(region.box.max_col, col), std::max(region.box.max_row, row));
+      runs.push_back(CellRun{row, col, col + 1});
     }
-    ++region.cell_count;
-    region.failed_checks += mark.failed_checks;
-    if (Worse(mark.worst, region.worst)) region.worst = mark.worst;
+  }
+  int count = 0;
+  const std::vector<int32_t> cluster = ClusterRuns(frame, runs, options.merge_distance_m, &count);
+  std::vector<FlatnessRegion> regions(static_cast<size_t>(count));
+  auto mark = marks.begin();
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const CellRun& run = runs[i];
+    FlatnessRegion& region = regions[cluster[i]];
+    ExtendCellRange(region.box, run);
+    region.cell_count += run.col_end - run.col_begin;
+    for (int col = run.col_begin; col < run.col_end; ++col, ++mark) {
+      region.failed_checks += mark->second.failed_checks;
+      if (Worse(mark->second.worst, region.worst)) region.worst = mark->second.worst;
+    }
   }
   const double cell_area = frame.resolution * frame.resolution;
   for (FlatnessRegion& region : regions) {
+    region.box = MakeCellBox(frame, region.box.min_col, region.box.min_row, region.box.max_col,
+                             region.box.max_row);
     region.area_m2 = static_cast<double>(region.cell_count) * cell_area;
-    if (region.cell_count > 0 && region.area_m2 >= options.min_region_area_m2) {
-      report.regions.push_back(region);
-    }
+    if (region.area_m2 >= options.min_region_area_m2) report.regions.push_back(region);
   }
-  std::sort(report.regions.begin(), report.regions.end(),
-            [](const FlatnessRegion& a, const FlatnessRegion& b) {
-              if (a.worst.excess_m != b.worst.excess_m) return a.worst.excess_m > b.worst.excess_m;
-              if (a.box.min_row != b.box.min_row) return a.box.min_row < b.box.min_row;
-              return a.box.min_col < b.box.min_col;
-            });
+  // Ties keep the clusters' order (by their first cell) so the numbering is stable.
+  std::stable_sort(report.regions.begin(), report.regions.end(),
+                   [](const FlatnessRegion& a, const FlatnessRegion& b) {
+                     if (a.worst.excess_m != b.worst.excess_m) {
+                       return a.worst.excess_m > b.worst.excess_m;
+                     }
+                     if (a.box.min_row != b.box.min_row) return a.box.min_row < b.box.min_row;
+                     return a.box.min_col < b.box.min_col;
+                   });
   for (size_t i = 0; i < report.regions.size(); ++i) report.regions[i].id = static_cast<int>(i) + 1;
   return report;
 }

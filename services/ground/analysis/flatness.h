@@ -10,7 +10,7 @@
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
 #include "services/ground/analysis/deviation_regions.h"
-#include "services/ground/height_grid.h"
+#include "services/ground/raster/grid_source.h"
 
 namespace scanforge {
 
@@ -114,7 +114,7 @@ struct FlatnessOptions {
   int floor_line_step_cells = 10;
   double floor_start_step_fraction = 0.05;
   // Whole floor: the worst sample of each failing check marks its cell; marked cells are grouped
-  // like deviation regions (see ClusterCells).
+  // like deviation regions (see ClusterRuns).
   double merge_distance_m = 0.25;
   double min_region_area_m2 = 0;
 };
@@ -180,13 +180,19 @@ struct FloorFlatnessReport {
   std::vector<FlatnessRegion> regions;
 };
 
-// InvalidArgument for an invalid table, lane (fewer than two distinct points, negative width) or
-// option.
+// Both checks: InvalidArgument for an invalid table, lane (fewer than two distinct points, negative
+// width) or option; a read error of `heights` as it is.
+
+// Fetches each track's samples in windows of at most 256 × 256 cells along the lane, so memory is
+// O(lane length / resolution + 256²) whatever the size of the floor.
 absl::StatusOr<std::vector<LaneFlatnessReport>> CheckLaneFlatness(
-    const HeightGrid& heights, const LimitTable& table, const std::vector<Lane>& lanes,
+    const GridSource& heights, const LimitTable& table, const std::vector<Lane>& lanes,
     const FlatnessOptions& options = {});
 
-absl::StatusOr<FloorFlatnessReport> CheckFloorFlatness(const HeightGrid& heights,
+// Reads the row profiles one row at a time and the column profiles in bands of 256 columns (256
+// rows per read, keeping only the profile columns): memory O(max(width, height) × 256) plus the
+// marked cells, never the whole grid.
+absl::StatusOr<FloorFlatnessReport> CheckFloorFlatness(const GridSource& heights,
                                                        const LimitTable& table,
                                                        const FlatnessOptions& options = {});
 

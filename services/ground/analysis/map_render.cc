@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -25,11 +26,18 @@ cv::Scalar BgrScalar(const std::array<uint8_t, 3>& rgb) {
   return cv::Scalar(rgb[2], rgb[1], rgb[0]);
 }
 
-absl::Status ValidateOptions(const HeightGrid& grid, const MapRenderOptions& options) {
-  if (grid.width() <= 0 || grid.height() <= 0) {
+// Rows a pass reads at once: a 100 m wide floor at 1 cm is 10 MB a band.
+constexpr int kBandRows = 256;
+// The histogram behind the quantiles: 0.01 mm is far below what a colour scale shows, and 2^20
+// bins of 8 bytes keep it at 8 MB however the values spread.
+constexpr double kHistogramBinM = 1e-5;
+constexpr int64_t kMaxHistogramBins = int64_t{1} << 20;
+
+absl::Status ValidateOptions(const GridFrame& frame, const MapRenderOptions& options) {
+  if (frame.width <= 0 || frame.height <= 0) {
     return absl::InvalidArgumentError("cannot render an empty grid");
   }
-  if (!(grid.frame().resolution > 0)) {
+  if (!(frame.resolution > 0)) {
     return absl::InvalidArgumentError("grid resolution must be > 0");
   }
   if (options.cells_per_pixel < 1 || options.max_map_pixels < 1) {
@@ -57,21 +65,128 @@ absl::Status ValidateOptions(const HeightGrid& grid, const MapRenderOptions& opt
   return absl::OkStatus();
 }
 
-// Calls visit(x, y, first_col, first_row, end_col, end_row) for every map pixel with the block of
-// cells it covers.
+// Reads `source` south to north in bands of `band_rows` rows (the last may be shorter) and calls
+// visit(row0, rows, cells) with each band's cells, row-major.
 template <typename Visit>
-void ForEachPixel(const GridFrame& frame, const MapLayout& layout, Visit&& visit) {
-  const int cpp = layout.cells_per_pixel;
-  for (int by = 0; by < layout.map_height_px; ++by) {
-    const int row0 = by * cpp;
-    const int row1 = std::min(frame.height, row0 + cpp);
-    const int y = layout.map_height_px - 1 - by;
-    for (int bx = 0; bx < layout.map_width_px; ++bx) {
-      const int col0 = bx * cpp;
-      const int col1 = std::min(frame.width, col0 + cpp);
-      visit(bx, y, col0, row0, col1, row1);
-    }
+absl::Status ForEachBand(const GridSource& source, int band_rows, Visit&& visit) {
+  const GridFrame& frame = source.frame();
+  if (frame.width <= 0 || frame.height <= 0) return absl::OkStatus();
+  std::vector<float> band(static_cast<size_t>(frame.width) * std::min(band_rows, frame.height));
+  for (int row0 = 0; row0 < frame.height;) {
+    const int rows = std::min(band_rows, frame.height - row0);
+    if (absl::Status s = source.Read(0, row0, frame.width, rows, band.data()); !s.ok()) return s;
+    visit(row0, rows, band.data());
+    row0 += rows;
   }
+  return absl::OkStatus();
+}
+
+// Calls visit(value) for every cell of `source` with data.
+template <typename Visit>
+absl::Status ForEachValidCell(const GridSource& source, Visit&& visit) {
+  return ForEachBand(source, kBandRows, [&](int, int rows, const float* cells) {
+    const size_t count = static_cast<size_t>(rows) * source.frame().width;
+    for (size_t i = 0; i < count; ++i) {
+      if (std::isfinite(cells[i])) visit(cells[i]);
+    }
+  });
+}
+
+// Calls visit(x, y, cells, stride, cols, rows) for every map pixel with the block of cells it
+// covers: `rows` rows of `cols` cells, row r at cells + r * stride. The bands are whole pixel rows,
+// so every block is aggregated from one read and in the same order as from the whole grid.
+template <typename Visit>
+absl::Status ForEachPixel(const GridSource& source, const MapLayout& layout, Visit&& visit) {
+  const GridFrame& frame = source.frame();
+  const int64_t cpp = layout.cells_per_pixel;
+  const int band_rows =
+      static_cast<int>(std::min<int64_t>(frame.height, (kBandRows + cpp - 1) / cpp * cpp));
+  const size_t stride = static_cast<size_t>(frame.width);
+  return ForEachBand(source, band_rows, [&](int row0, int rows, const float* cells) {
+    for (int64_t r = 0; r < rows; r += cpp) {
+      const int y = layout.map_height_px - 1 - static_cast<int>((row0 + r) / cpp);
+      const int block_rows = static_cast<int>(std::min<int64_t>(cpp, rows - r));
+      const float* band_row = cells + static_cast<size_t>(r) * stride;
+      for (int x = 0; x < layout.map_width_px; ++x) {
+        const int64_t col0 = x * cpp;
+        const int block_cols = static_cast<int>(std::min<int64_t>(cpp, frame.width - col0));
+        visit(x, y, band_row + col0, stride, block_cols, block_rows);
+      }
+    }
+  });
+}
+
+// Counts of values in bins of one width, aligned to the first value added (so that the bin
+// indices stay small whatever the values' magnitude). The bins span at most kMaxHistogramBins;
+// where the values would span more, the width doubles, each bin merging with its neighbour.
+class Histogram {
+ public:
+  void Add(double value) {
+    if (count_ == 0) {
+      origin_ = value;
+      counts_.assign(1, 0);
+    }
+    double bin = std::floor((value - origin_) / width_);
+    while (std::max(bin, static_cast<double>(last())) -
+               std::min(bin, static_cast<double>(first_)) >=
+           kMaxHistogramBins) {
+      Coarsen();
+      bin = std::floor((value - origin_) / width_);
+    }
+    const int64_t index = static_cast<int64_t>(bin);
+    if (index < first_) {
+      counts_.insert(counts_.begin(), first_ - index, 0);
+      first_ = index;
+    } else if (index - first_ >= static_cast<int64_t>(counts_.size())) {
+      counts_.resize(index - first_ + 1, 0);
+    }
+    ++counts_[index - first_];
+    ++count_;
+  }
+
+  int64_t count() const { return count_; }
+
+  // The value of rank floor(q × (count − 1)) to within one bin: the lower edge of its bin.
+  // count() > 0.
+  double Quantile(double q) const {
+    const auto rank = static_cast<int64_t>(std::floor(q * static_cast<double>(count_ - 1)));
+    size_t i = 0;
+    int64_t seen = counts_[0];
+    while (seen <= rank) seen += counts_[++i];
+    return origin_ + static_cast<double>(first_ + static_cast<int64_t>(i)) * width_;
+  }
+
+ private:
+  int64_t last() const { return first_ + static_cast<int64_t>(counts_.size()) - 1; }
+
+  // Bin b of the doubled width covers bins 2b and 2b + 1 (>> floors negative indices too).
+  void Coarsen() {
+    const int64_t first = first_ >> 1;
+    std::deque<int64_t> merged(static_cast<size_t>((last() >> 1) - first + 1), 0);
+    for (size_t i = 0; i < counts_.size(); ++i) {
+      merged[static_cast<size_t>(((first_ + static_cast<int64_t>(i)) >> 1) - first)] += counts_[i];
+    }
+    counts_.swap(merged);
+    first_ = first;
+    width_ *= 2;
+  }
+
+  double origin_ = 0;
+  double width_ = kHistogramBinM;
+  int64_t first_ = 0;  // the index of counts_[0]; bin b covers [origin_ + b w, origin_ + (b + 1) w)
+  std::deque<int64_t> counts_;
+  int64_t count_ = 0;
+};
+
+// The histogram of transform(value) over the cells of `source` with data.
+template <typename Transform>
+absl::StatusOr<Histogram> HistogramOf(const GridSource& source, Transform transform) {
+  Histogram histogram;
+  if (absl::Status s = ForEachValidCell(source, [&](float v) { histogram.Add(transform(v)); });
+      !s.ok()) {
+    return s;
+  }
+  return histogram;
 }
 
 // A 1-2-5 step near `raw`.
@@ -181,32 +296,43 @@ MapLayout PlanMapLayout(const GridFrame& frame, const MapRenderOptions& options)
   return layout;
 }
 
-double DeviationColorRangeM(const HeightGrid& deviation, const MapRenderOptions& options) {
+absl::StatusOr<double> DeviationColorRangeM(const GridSource& deviation,
+                                            const MapRenderOptions& options) {
   if (options.deviation_range_mm) return *options.deviation_range_mm / 1000.0;
-  const std::vector<float>& values = deviation.values();
-  // At most ~2 million samples: a strided subset is plenty for a colour range.
-  const size_t stride = std::max<size_t>(1, values.size() / 2'000'000);
-  std::vector<float> magnitudes;
-  for (size_t i = 0; i < values.size(); i += stride) {
-    if (std::isfinite(values[i])) magnitudes.push_back(std::abs(values[i]));
-  }
-  if (magnitudes.empty()) return 0.001;
-  const size_t k = static_cast<size_t>(
-      std::floor(options.deviation_percentile * static_cast<double>(magnitudes.size() - 1)));
-  std::nth_element(magnitudes.begin(), magnitudes.begin() + k, magnitudes.end());
-  const double r = magnitudes[k];
+  absl::StatusOr<Histogram> magnitudes =
+      HistogramOf(deviation, [](float d) { return std::abs(static_cast<double>(d)); });
+  if (!magnitudes.ok()) return magnitudes.status();
+  if (magnitudes->count() == 0) return 0.001;
+  const double r = magnitudes->Quantile(options.deviation_percentile);
   return r > 0 ? r : 0.001;
 }
 
-absl::StatusOr<std::string> RenderHeightMap(const HeightGrid& heights,
+absl::StatusOr<std::pair<double, double>> HeightColorRange(const GridSource& heights,
+                                                           double low_quantile,
+                                                           double high_quantile) {
+  if (!(0 <= low_quantile && low_quantile <= high_quantile && high_quantile <= 1)) {
+    return absl::InvalidArgumentError("need 0 <= low_quantile <= high_quantile <= 1");
+  }
+  absl::StatusOr<Histogram> histogram =
+      HistogramOf(heights, [](float z) { return static_cast<double>(z); });
+  if (!histogram.ok()) return histogram.status();
+  if (histogram->count() == 0) return std::pair{0.0, 1.0};
+  const double low = histogram->Quantile(low_quantile);
+  const double high = histogram->Quantile(high_quantile);
+  return std::pair{low, high > low ? high : low + 0.001};
+}
+
+absl::StatusOr<std::string> RenderHeightMap(const GridSource& heights,
                                             const MapRenderOptions& options) {
-  if (absl::Status status = ValidateOptions(heights, options); !status.ok()) return status;
+  if (absl::Status status = ValidateOptions(heights.frame(), options); !status.ok()) return status;
   double low = std::numeric_limits<double>::infinity();
   double high = -std::numeric_limits<double>::infinity();
-  for (float z : heights.values()) {
-    if (!std::isfinite(z)) continue;
-    low = std::min<double>(low, z);
-    high = std::max<double>(high, z);
+  if (!options.min_height_m || !options.max_height_m) {
+    absl::Status status = ForEachValidCell(heights, [&](float z) {
+      low = std::min<double>(low, z);
+      high = std::max<double>(high, z);
+    });
+    if (!status.ok()) return status;
   }
   if (!std::isfinite(low)) low = high = 0;
   if (options.min_height_m) low = *options.min_height_m;
@@ -219,75 +345,87 @@ absl::StatusOr<std::string> RenderHeightMap(const HeightGrid& heights,
   const MapLayout layout = PlanMapLayout(heights.frame(), options);
   cv::Mat image = BlankImage(layout);
   const cv::Vec3b no_data = Bgr(options.no_data_rgb);
-  ForEachPixel(heights.frame(), layout, [&](int x, int y, int c0, int r0, int c1, int r1) {
-    double sum = 0;
-    int count = 0;
-    for (int row = r0; row < r1; ++row) {
-      for (int col = c0; col < c1; ++col) {
-        const float z = heights.at(col, row);
-        if (!std::isfinite(z)) continue;
-        sum += z;
-        ++count;
-      }
-    }
-    image.at<cv::Vec3b>(y, x) =
-        count == 0 ? no_data : Bgr(CoolToWarm((sum / count - low) / (high - low)));
-  });
+  absl::Status status = ForEachPixel(
+      heights, layout, [&](int x, int y, const float* cells, size_t stride, int cols, int rows) {
+        double sum = 0;
+        int count = 0;
+        for (int row = 0; row < rows; ++row) {
+          for (int col = 0; col < cols; ++col) {
+            const float z = cells[row * stride + col];
+            if (!std::isfinite(z)) continue;
+            sum += z;
+            ++count;
+          }
+        }
+        image.at<cv::Vec3b>(y, x) =
+            count == 0 ? no_data : Bgr(CoolToWarm((sum / count - low) / (high - low)));
+      });
+  if (!status.ok()) return status;
   if (options.legend) DrawColorLegend(image, layout, options, low, high, "height mm");
   DrawScaleBar(image, layout, options, MetresPerPixel(heights.frame(), layout));
   return Encode(image);
 }
 
-absl::StatusOr<std::string> RenderDeviationMap(const HeightGrid& deviation,
+absl::StatusOr<std::string> RenderDeviationMap(const GridSource& deviation,
                                                const MapRenderOptions& options) {
-  if (absl::Status status = ValidateOptions(deviation, options); !status.ok()) return status;
-  const double r = DeviationColorRangeM(deviation, options);
+  if (absl::Status status = ValidateOptions(deviation.frame(), options); !status.ok()) {
+    return status;
+  }
+  const absl::StatusOr<double> range = DeviationColorRangeM(deviation, options);
+  if (!range.ok()) return range.status();
+  const double r = *range;
   const MapLayout layout = PlanMapLayout(deviation.frame(), options);
   cv::Mat image = BlankImage(layout);
   const cv::Vec3b no_data = Bgr(options.no_data_rgb);
-  ForEachPixel(deviation.frame(), layout, [&](int x, int y, int c0, int r0, int c1, int r1) {
-    double worst = 0;
-    bool any = false;
-    for (int row = r0; row < r1; ++row) {
-      for (int col = c0; col < c1; ++col) {
-        const float d = deviation.at(col, row);
-        if (!std::isfinite(d)) continue;
-        if (!any || std::abs(d) > std::abs(worst)) worst = d;
-        any = true;
-      }
-    }
-    image.at<cv::Vec3b>(y, x) = any ? Bgr(CoolToWarm(0.5 + 0.5 * worst / r)) : no_data;
-  });
+  absl::Status status = ForEachPixel(
+      deviation, layout, [&](int x, int y, const float* cells, size_t stride, int cols, int rows) {
+        double worst = 0;
+        bool any = false;
+        for (int row = 0; row < rows; ++row) {
+          for (int col = 0; col < cols; ++col) {
+            const float d = cells[row * stride + col];
+            if (!std::isfinite(d)) continue;
+            if (!any || std::abs(d) > std::abs(worst)) worst = d;
+            any = true;
+          }
+        }
+        image.at<cv::Vec3b>(y, x) = any ? Bgr(CoolToWarm(0.5 + 0.5 * worst / r)) : no_data;
+      });
+  if (!status.ok()) return status;
   if (options.legend) DrawColorLegend(image, layout, options, -r, r, "deviation mm");
   DrawScaleBar(image, layout, options, MetresPerPixel(deviation.frame(), layout));
   return Encode(image);
 }
 
-absl::StatusOr<std::string> RenderAnalysisMap(const HeightGrid& deviation,
+absl::StatusOr<std::string> RenderAnalysisMap(const GridSource& deviation,
                                               const std::vector<DeviationRegion>& regions,
                                               const MapRenderOptions& options) {
-  if (absl::Status status = ValidateOptions(deviation, options); !status.ok()) return status;
+  if (absl::Status status = ValidateOptions(deviation.frame(), options); !status.ok()) {
+    return status;
+  }
   const MapLayout layout = PlanMapLayout(deviation.frame(), options);
   cv::Mat image = BlankImage(layout);
   const cv::Vec3b no_data = Bgr(options.no_data_rgb);
   const cv::Vec3b outside = Bgr(options.out_of_tolerance_rgb);
   const cv::Vec3b within(255, 255, 255);
-  ForEachPixel(deviation.frame(), layout, [&](int x, int y, int c0, int r0, int c1, int r1) {
-    bool any = false;
-    bool out = false;
-    for (int row = r0; row < r1 && !out; ++row) {
-      for (int col = c0; col < c1; ++col) {
-        const float d = deviation.at(col, row);
-        if (!std::isfinite(d)) continue;
-        any = true;
-        if (std::abs(static_cast<double>(d)) > options.tolerance_m) {
-          out = true;
-          break;
+  absl::Status status = ForEachPixel(
+      deviation, layout, [&](int x, int y, const float* cells, size_t stride, int cols, int rows) {
+        bool any = false;
+        bool out = false;
+        for (int row = 0; row < rows && !out; ++row) {
+          for (int col = 0; col < cols; ++col) {
+            const float d = cells[row * stride + col];
+            if (!std::isfinite(d)) continue;
+            any = true;
+            if (std::abs(static_cast<double>(d)) > options.tolerance_m) {
+              out = true;
+              break;
+            }
+          }
         }
-      }
-    }
-    image.at<cv::Vec3b>(y, x) = out ? outside : any ? within : no_data;
-  });
+        image.at<cv::Vec3b>(y, x) = out ? outside : any ? within : no_data;
+      });
+  if (!status.ok()) return status;
 
   const cv::Scalar box_colour = BgrScalar(options.region_box_rgb);
   const int thickness = std::max(1, std::min(layout.map_width_px, layout.map_height_px) / 500);

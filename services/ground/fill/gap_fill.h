@@ -2,6 +2,7 @@
 #define SCANFORGE_SERVICES_GROUND_FILL_GAP_FILL_H_
 
 #include <cstdint>
+#include <limits>
 
 #include "absl/status/statusor.h"
 #include "services/ground/height_grid.h"
@@ -53,10 +54,25 @@ struct GapFillStats {
   double seconds = 0;
 };
 
+// The cells whose gaps a call counts in its GapFillStats, for a grid that is a window of a larger
+// one (FillGapsTiled: a block inside its halo): a gap counts where its first cell in row-major
+// order lies, and cells_filled / cells_left_empty count the cells inside. Default: every cell.
+struct GapTally {
+  int col0 = 0;
+  int row0 = 0;
+  int cols = std::numeric_limits<int>::max();
+  int rows = std::numeric_limits<int>::max();
+
+  bool Contains(int col, int row) const {
+    return col >= col0 && row >= row0 && col - col0 < cols && row - row0 < rows;
+  }
+};
+
 // Fills the gaps of `grid` in place; data cells are never written. InvalidArgument for bad
 // options, a non-positive or non-finite resolution, a value array that does not match the frame,
 // more than 2^31 - 1 cells, or an infinite height; the grid is then unchanged.
-absl::StatusOr<GapFillStats> FillGaps(HeightGrid& grid, const GapFillOptions& options);
+absl::StatusOr<GapFillStats> FillGaps(HeightGrid& grid, const GapFillOptions& options,
+                                      const GapTally& tally = {});
 
 }  // namespace scanforge
 

@@ -80,23 +80,6 @@ class Staging {
   std::vector<std::string> files_;
 };
 
-// The height range the colour scales span: robust to a few stray cells.
-std::pair<double, double> HeightRange(const HeightGrid& grid) {
-  std::vector<float> values;
-  values.reserve(grid.values().size());
-  for (float z : grid.values()) {
-    if (!std::isnan(z)) values.push_back(z);
-  }
-  if (values.empty()) return {0, 1};
-  auto at = [&](double q) {
-    auto it = values.begin() + static_cast<ptrdiff_t>(q * (values.size() - 1));
-    std::nth_element(values.begin(), it, values.end());
-    return static_cast<double>(*it);
-  };
-  const double low = at(0.005), high = at(0.995);
-  return {low, high > low ? high : low + 0.001};
-}
-
 uint32_t CommonFields(const SurveyReader& survey) {
   uint32_t fields = kFieldIntensity | kFieldColor;
   for (uint32_t i = 0; i < survey.record().scan_count(); ++i) {
@@ -106,14 +89,8 @@ uint32_t CommonFields(const SurveyReader& survey) {
   return fields;
 }
 
-// The grid as little-endian float32 rows, south first, with its frame beside it.
-absl::Status WriteHeightGrid(const HeightGrid& grid, Staging& staging) {
-  const std::vector<float>& values = grid.values();
-  absl::Status s =
-      staging.Write(kHeightGridFile, absl::string_view(reinterpret_cast<const char*>(values.data()),
-                                                       values.size() * sizeof(float)));
-  if (!s.ok()) return s;
-  const GridFrame& f = grid.frame();
+// The frame beside the height grid (the grid itself is written in place by the gap filling).
+absl::Status WriteHeightGridMeta(const GridFrame& f, Staging& staging) {
   return staging.Write(
       kHeightGridMetaFile,
       absl::StrCat(
@@ -132,7 +109,7 @@ void AddFinding(const FlatnessFinding& worst, v1::GroundFlatnessFinding& out) {
   out.set_worst_y(worst.worst.y());
 }
 
-absl::Status CheckFlatness(const HeightGrid& grid, const GroundJobOptions& options,
+absl::Status CheckFlatness(const GridSource& grid, const GroundJobOptions& options,
                            v1::GroundReport& report) {
   const LimitTable& table = *options.flatness_limits;
   report.set_flatness_table(table.name);
@@ -215,7 +192,8 @@ absl::StatusOr<GroundJobOptions> GroundJobOptionsFromParams(const v1::GroundPara
   g.grid_resolution = Or(p.grid_resolution(), g.grid_resolution);
   if (absl::Status s = g.Validate(); !s.ok()) return s;
   if (p.max_hole_area_m2() < 0) return absl::InvalidArgumentError("max_hole_area_m2: must be >= 0");
-  o.fill.max_hole_area_m2 = p.max_hole_area_m2();
+  o.fill.gaps.max_hole_area_m2 = p.max_hole_area_m2();
+  o.fill.threads = g.threads;
   o.deviation_window_m = Or(p.deviation_window(), o.deviation_window_m);
   if (o.deviation_window_m < 2 * g.grid_resolution || o.deviation_window_m > 100) {
     return absl::InvalidArgumentError("deviation_window: two grid cells to 100 m");
@@ -263,7 +241,10 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
   absl::StatusOr<std::unique_ptr<GroundSegmentation>> segmentation =
       GroundSegmentation::Create(&survey, options.segmentation, staging->ScratchDir());
   if (!segmentation.ok()) return segmentation.status();
-  absl::StatusOr<GroundResult> result = (*segmentation)->Run(monitor);
+  // Phase 6's lowest points, the filled grid (a deliverable) and the deviation map live in files
+  // and are passed over a block or a band at a time.
+  const std::string lowest_path = staging->Path("lowest.f32");
+  absl::StatusOr<GroundResult> result = (*segmentation)->Run(monitor, lowest_path);
   if (!result.ok()) return result.status();
 
   v1::GroundReport report;
@@ -276,13 +257,21 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
   for (const std::string& w : result->warnings) report.add_warnings(w);
 
   // Gap filling (§3.3.5).
-  HeightGrid filled = std::move(result->heights);  // the unfilled grid is not needed again
   if (monitor.progress) monitor.progress("gap_filling", 0, "");
-  absl::StatusOr<GapFillStats> fill = FillGaps(filled, options.fill);
+  const GridFrame& frame = result->grid;
+  absl::StatusOr<std::unique_ptr<GridFile>> lowest = GridFile::Open(lowest_path, frame);
+  if (!lowest.ok()) return lowest.status();
+  absl::StatusOr<std::unique_ptr<GridFile>> filled =
+      GridFile::Create(staging->Add(kHeightGridFile), frame);
+  if (!filled.ok()) return filled.status();
+  absl::StatusOr<GapFillStats> fill = FillGapsTiled(**lowest, **filled, options.fill);
   if (!fill.ok()) return fill.status();
-  const auto [low, high] = HeightRange(filled);
+  lowest->reset();
+  std::filesystem::remove(lowest_path);
+  absl::StatusOr<std::pair<double, double>> range = HeightColorRange(**filled, 0.005, 0.995);
+  if (!range.ok()) return range.status();
+  const auto [low, high] = *range;
   v1::GroundGridReport& grid = *report.mutable_grid();
-  const GridFrame& frame = filled.frame();
   grid.set_origin_x(frame.origin_x);
   grid.set_origin_y(frame.origin_y);
   grid.set_resolution(frame.resolution);
@@ -363,10 +352,18 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
 
   // The grid and the maps (thesis §2.5.1).
   if (monitor.progress) monitor.progress("maps", 0, "");
-  if (absl::Status s = WriteHeightGrid(filled, *staging); !s.ok()) return s;
-  const HeightGrid deviation = DeviationMap(filled, options.deviation_window_m);
+  if (absl::Status s = (*filled)->Sync(); !s.ok()) return s;
+  if (absl::Status s = WriteHeightGridMeta(frame, *staging); !s.ok()) return s;
+  absl::StatusOr<std::unique_ptr<GridFile>> deviation =
+      GridFile::Create(staging->Path("deviation.f32"), frame);
+  if (!deviation.ok()) return deviation.status();
+  if (absl::Status s = DeviationMapTiled(**filled, **deviation, options.deviation_window_m,
+                                         options.fill.threads);
+      !s.ok()) {
+    return s;
+  }
   absl::StatusOr<std::vector<DeviationRegion>> regions =
-      FindDeviationRegions(deviation, options.regions);
+      FindDeviationRegions(**deviation, options.regions);
   if (!regions.ok()) return regions.status();
   report.set_tolerance_mm(options.regions.tolerance_m * 1e3);
   report.set_deviation_window_m(options.deviation_window_m);
@@ -388,14 +385,14 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
   render.min_height_m = low;
   render.max_height_m = high;
   for (const auto& [name, png] :
-       {std::pair{kHeightMapFile, RenderHeightMap(filled, render)},
-        std::pair{kDeviationMapFile, RenderDeviationMap(deviation, render)},
-        std::pair{kAnalysisMapFile, RenderAnalysisMap(deviation, *regions, render)}}) {
+       {std::pair{kHeightMapFile, RenderHeightMap(**filled, render)},
+        std::pair{kDeviationMapFile, RenderDeviationMap(**deviation, render)},
+        std::pair{kAnalysisMapFile, RenderAnalysisMap(**deviation, *regions, render)}}) {
     if (!png.ok()) return png.status();
     if (absl::Status s = staging->Write(name, *png); !s.ok()) return s;
   }
   if (options.flatness_limits) {
-    if (absl::Status s = CheckFlatness(filled, options, report); !s.ok()) return s;
+    if (absl::Status s = CheckFlatness(**filled, options, report); !s.ok()) return s;
   }
 
   for (const GroundPhase& phase : result->phases) {

@@ -11,7 +11,7 @@
 #include "services/ground/analysis/deviation_regions.h"
 #include "services/ground/analysis/flatness.h"
 #include "services/ground/analysis/map_render.h"
-#include "services/ground/fill/gap_fill.h"
+#include "services/ground/fill/tiled_gap_fill.h"
 #include "services/ground/ground_segmentation.h"
 
 namespace scanforge {
@@ -19,7 +19,7 @@ namespace scanforge {
 // Everything a ground job does after the segmentation, and how.
 struct GroundJobOptions {
   GroundOptions segmentation;
-  GapFillOptions fill;
+  TiledGapFillOptions fill;  // threads: the segmentation's
   double deviation_window_m = 1.0;
   DeviationRegionOptions regions;             // tolerance_m: what the analysis marks for fixing
   MapRenderOptions render;                    // its tolerance is the regions'

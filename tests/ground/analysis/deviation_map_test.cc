@@ -5,6 +5,8 @@
 #include <cmath>
 #include <random>
 
+#include "tests/testing/temp_dir.h"
+
 namespace scanforge {
 namespace {
 
@@ -88,6 +90,38 @@ TEST(DeviationMapTest, MatchesBruteForceWithHoles) {
         }
       }
       EXPECT_NEAR(dev.at(col, row), grid.at(col, row) - sum / count, 1e-7) << col << "," << row;
+    }
+  }
+}
+
+TEST(DeviationMapTest, TiledEqualsWholeGridAcrossBlockBorders) {
+  // 2.3 x 1.7 m at 1 cm, 1 m window: every cell's window spans several 64-cell blocks.
+  GridFrame frame = Frame(230, 170);
+  frame.origin_y = 312.5;
+  HeightGrid grid(frame);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> noise(-0.002, 0.002);
+  std::uniform_int_distribution<int> hole(0, 6);
+  for (int row = 0; row < grid.height(); ++row) {
+    for (int col = 0; col < grid.width(); ++col) {
+      grid.at(col, row) =
+          hole(rng) == 0 ? HeightGrid::kNoData : static_cast<float>(0.01 * col * 0.01 + noise(rng));
+    }
+  }
+  const HeightGrid whole = DeviationMap(grid, 1.0);
+  TempDir dir;
+  absl::StatusOr<std::unique_ptr<GridFile>> out = GridFile::Create(dir.path() + "/d.f32", frame);
+  ASSERT_TRUE(out.ok());
+  ASSERT_TRUE(DeviationMapTiled(InMemoryGridSource(grid), **out, 1.0, 2, 64).ok());
+  HeightGrid tiled(frame);
+  ASSERT_TRUE((*out)->Read(0, 0, frame.width, frame.height, tiled.values().data()).ok());
+  for (int row = 0; row < grid.height(); ++row) {
+    for (int col = 0; col < grid.width(); ++col) {
+      if (!grid.has(col, row)) {
+        ASSERT_TRUE(std::isnan(tiled.at(col, row)));
+        continue;
+      }
+      ASSERT_NEAR(tiled.at(col, row), whole.at(col, row), 1e-7) << col << "," << row;
     }
   }
 }

@@ -3,10 +3,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
+#include <string>
 
 #include "absl/strings/match.h"
+#include "services/ground/raster/grid_file.h"
+#include "tests/testing/grid_sources.h"
+#include "tests/testing/temp_dir.h"
 
 namespace scanforge {
 namespace {
@@ -165,7 +171,7 @@ TEST(LaneFlatnessTest, FourMillimetreDipFailsThreeAndPassesFive) {
   const HeightGrid floor = DippedFloor(300, 50);
   const std::vector<Lane> lanes = {{"main", {{0.005, 0.505}, {5.995, 0.505}}, 0}};
 
-  const auto fail = CheckLaneFlatness(floor, SingleLimit(3), lanes);
+  const auto fail = CheckLaneFlatness(InMemoryGridSource(floor), SingleLimit(3), lanes);
   ASSERT_TRUE(fail.ok()) << fail.status();
   ASSERT_EQ(fail->size(), 1u);
   const LaneFlatnessReport& report = (*fail)[0];
@@ -186,7 +192,7 @@ TEST(LaneFlatnessTest, FourMillimetreDipFailsThreeAndPassesFive) {
   EXPECT_NEAR(report.worst.end.x(), 3.505, 1e-6);
   EXPECT_NEAR(report.worst.station_m, 3.0, 1e-6);
 
-  const auto pass = CheckLaneFlatness(floor, SingleLimit(5), lanes);
+  const auto pass = CheckLaneFlatness(InMemoryGridSource(floor), SingleLimit(5), lanes);
   ASSERT_TRUE(pass.ok());
   EXPECT_TRUE((*pass)[0].pass);
   EXPECT_EQ((*pass)[0].failed_checks, 0);
@@ -194,10 +200,10 @@ TEST(LaneFlatnessTest, FourMillimetreDipFailsThreeAndPassesFive) {
 
   // A lane 0.4 m to the side misses the dip's deep part; three tracks across 0.8 m catch it again.
   const std::vector<Lane> side = {{"side", {{0.005, 0.905}, {5.995, 0.905}}, 0.8}};
-  EXPECT_TRUE(CheckLaneFlatness(floor, SingleLimit(3), side).value()[0].pass);
+  EXPECT_TRUE(CheckLaneFlatness(InMemoryGridSource(floor), SingleLimit(3), side).value()[0].pass);
   FlatnessOptions tracks;
   tracks.tracks_per_lane = 3;
-  const auto wide = CheckLaneFlatness(floor, SingleLimit(3), side, tracks);
+  const auto wide = CheckLaneFlatness(InMemoryGridSource(floor), SingleLimit(3), side, tracks);
   ASSERT_TRUE(wide.ok());
   EXPECT_FALSE((*wide)[0].pass);
   EXPECT_NEAR((*wide)[0].worst.offset_m, -0.4, 1e-9);
@@ -209,7 +215,8 @@ TEST(LaneFlatnessTest, InterpolatedDistancesGetInterpolatedLimits) {
   const std::vector<Lane> lanes = {{"main", {{0.005, 0.505}, {5.995, 0.505}}, 0}};
   FlatnessOptions options;
   options.distances_m = {2.5};
-  const auto reports = CheckLaneFlatness(floor, Din18202Table3(3), lanes, options);
+  const auto reports =
+      CheckLaneFlatness(InMemoryGridSource(floor), Din18202Table3(3), lanes, options);
   ASSERT_TRUE(reports.ok());
   EXPECT_TRUE((*reports)[0].pass);
   EXPECT_DOUBLE_EQ((*reports)[0].worst.distance_m, 2.5);
@@ -220,17 +227,19 @@ TEST(LaneFlatnessTest, InterpolatedDistancesGetInterpolatedLimits) {
 
 TEST(LaneFlatnessTest, RejectsInvalidInput) {
   const HeightGrid floor = DippedFloor(300, 50);
-  EXPECT_FALSE(CheckLaneFlatness(floor, LimitTable{"empty", {}}, {}).ok());
-  EXPECT_FALSE(CheckLaneFlatness(floor, SingleLimit(3), {{"dot", {{1, 1}, {1, 1}}, 0}}).ok());
+  EXPECT_FALSE(CheckLaneFlatness(InMemoryGridSource(floor), LimitTable{"empty", {}}, {}).ok());
+  EXPECT_FALSE(
+      CheckLaneFlatness(InMemoryGridSource(floor), SingleLimit(3), {{"dot", {{1, 1}, {1, 1}}, 0}})
+          .ok());
   FlatnessOptions options;
   options.tracks_per_lane = 0;
-  EXPECT_FALSE(CheckLaneFlatness(floor, SingleLimit(3), {}, options).ok());
+  EXPECT_FALSE(CheckLaneFlatness(InMemoryGridSource(floor), SingleLimit(3), {}, options).ok());
 }
 
 TEST(FloorFlatnessTest, WholeFloorFindsTheDipAsOneRegion) {
   // Profiles run along rows and columns 5, 15, 25, …: put the dip centre on row 55, column 305.
   const HeightGrid floor = DippedFloor(305, 55);
-  const auto fail = CheckFloorFlatness(floor, SingleLimit(3));
+  const auto fail = CheckFloorFlatness(InMemoryGridSource(floor), SingleLimit(3));
   ASSERT_TRUE(fail.ok()) << fail.status();
   EXPECT_FALSE(fail->pass);
   EXPECT_GT(fail->checks, 0);
@@ -247,11 +256,141 @@ TEST(FloorFlatnessTest, WholeFloorFindsTheDipAsOneRegion) {
   EXPECT_EQ(region.failed_checks, fail->failed_checks);
   EXPECT_NEAR(region.worst.excess_m, fail->worst.excess_m, 1e-12);
 
-  const auto pass = CheckFloorFlatness(floor, SingleLimit(5));
+  const auto pass = CheckFloorFlatness(InMemoryGridSource(floor), SingleLimit(5));
   ASSERT_TRUE(pass.ok());
   EXPECT_TRUE(pass->pass);
   EXPECT_TRUE(pass->regions.empty());
   EXPECT_EQ(pass->checks, fail->checks);
+}
+
+// A 7 m × 6 m floor at 1 cm, larger than a 256-cell block both ways: a gentle slope, cosine dips
+// and bumps 1 m across, some near the block borders, and holes without data.
+HeightGrid LargeFloor() {
+  GridFrame frame;
+  frame.origin_x = -2.5;
+  frame.origin_y = 1.25;
+  frame.resolution = 0.01;
+  frame.width = 700;
+  frame.height = 600;
+  HeightGrid grid(frame);
+  struct Dip {
+    int col, row;
+    double depth_m;
+  };
+  const Dip dips[] = {
+      {150, 150, -0.005}, {256, 400, 0.006}, {510, 250, -0.004}, {600, 530, 0.0045}};
+  for (int row = 0; row < frame.height; ++row) {
+    for (int col = 0; col < frame.width; ++col) {
+      double z = 0.0004 * col * 0.01 + 0.0002 * row * 0.01;
+      for (const Dip& dip : dips) {
+        const double r = 0.01 * std::hypot(col - dip.col, row - dip.row);
+        if (r < 0.5) z += dip.depth_m * 0.5 * (1 + std::cos(std::numbers::pi * r / 0.5));
+      }
+      grid.at(col, row) = static_cast<float>(z);
+    }
+  }
+  for (int row = 300; row < 320; ++row) {
+    for (int col = 50; col < 650; col += 3) grid.at(col, row) = HeightGrid::kNoData;
+  }
+  return grid;
+}
+
+void ExpectSameFinding(const FlatnessFinding& a, const FlatnessFinding& b) {
+  EXPECT_EQ(a.valid, b.valid);
+  EXPECT_EQ(a.distance_m, b.distance_m);
+  EXPECT_EQ(a.deviation_m, b.deviation_m);
+  EXPECT_EQ(a.allowed_m, b.allowed_m);
+  EXPECT_EQ(a.excess_m, b.excess_m);
+  EXPECT_EQ(a.start, b.start);
+  EXPECT_EQ(a.end, b.end);
+  EXPECT_EQ(a.worst, b.worst);
+  EXPECT_EQ(a.station_m, b.station_m);
+  EXPECT_EQ(a.offset_m, b.offset_m);
+}
+
+TEST(FloorFlatnessTest, GridFileGivesTheInMemoryReportOnALargeFloor) {
+  const HeightGrid floor = LargeFloor();
+  const TempDir dir;
+  const std::unique_ptr<GridFile> file = WriteGridFile(dir.path() + "/heights.f32", floor);
+  ASSERT_NE(file, nullptr);
+  const WindowRecorder recorder(*file);
+  // Steps of 10 and 7 put profile columns at different places in the 256-column bands; 300 makes
+  // every band hold a single profile column.
+  for (const int step : {10, 7, 300}) {
+    SCOPED_TRACE(step);
+    FlatnessOptions options;
+    options.floor_line_step_cells = step;
+    const absl::StatusOr<FloorFlatnessReport> from_file =
+        CheckFloorFlatness(recorder, Din18202Table3(4), options);
+    ASSERT_TRUE(from_file.ok()) << from_file.status();
+    const absl::StatusOr<FloorFlatnessReport> in_memory =
+        CheckFloorFlatness(InMemoryGridSource(floor), Din18202Table3(4), options);
+    ASSERT_TRUE(in_memory.ok()) << in_memory.status();
+    EXPECT_FALSE(from_file->pass);
+    EXPECT_EQ(from_file->pass, in_memory->pass);
+    EXPECT_EQ(from_file->checks, in_memory->checks);
+    EXPECT_EQ(from_file->failed_checks, in_memory->failed_checks);
+    ExpectSameFinding(from_file->worst, in_memory->worst);
+    ASSERT_EQ(from_file->regions.size(), in_memory->regions.size());
+    if (step != 300) {
+      EXPECT_GE(from_file->regions.size(), 4u);
+    }
+    for (size_t i = 0; i < from_file->regions.size(); ++i) {
+      SCOPED_TRACE(i);
+      const FlatnessRegion& a = from_file->regions[i];
+      const FlatnessRegion& b = in_memory->regions[i];
+      EXPECT_EQ(a.id, b.id);
+      EXPECT_EQ(a.box.min_col, b.box.min_col);
+      EXPECT_EQ(a.box.min_row, b.box.min_row);
+      EXPECT_EQ(a.box.max_col, b.box.max_col);
+      EXPECT_EQ(a.box.max_row, b.box.max_row);
+      EXPECT_EQ(a.cell_count, b.cell_count);
+      EXPECT_EQ(a.area_m2, b.area_m2);
+      EXPECT_EQ(a.failed_checks, b.failed_checks);
+      ExpectSameFinding(a.worst, b.worst);
+    }
+  }
+  EXPECT_LE(recorder.largest_window(), 256 * 256);
+}
+
+TEST(LaneFlatnessTest, GridFileGivesTheInMemoryReportAlongALongLane) {
+  const HeightGrid floor = LargeFloor();
+  const TempDir dir;
+  const std::unique_ptr<GridFile> file = WriteGridFile(dir.path() + "/heights.f32", floor);
+  ASSERT_NE(file, nullptr);
+  const WindowRecorder recorder(*file);
+  // Through the dips and the holes, with a sharp bend and a stretch outside the floor; the diagonal
+  // runs through the centres of two dips.
+  const std::vector<Lane> lanes = {
+      {"loop", {{-2.0, 2.75}, {3.5, 2.75}, {1.0, 6.5}, {1.0, 8.0}}, 1.0},
+      {"diagonal", {{-1.895, 2.505}, {3.505, 4.005}}, 0.3}};
+  FlatnessOptions options;
+  options.tracks_per_lane = 3;
+  const absl::StatusOr<std::vector<LaneFlatnessReport>> from_file =
+      CheckLaneFlatness(recorder, Din18202Table3(4), lanes, options);
+  ASSERT_TRUE(from_file.ok()) << from_file.status();
+  const absl::StatusOr<std::vector<LaneFlatnessReport>> in_memory =
+      CheckLaneFlatness(InMemoryGridSource(floor), Din18202Table3(4), lanes, options);
+  ASSERT_TRUE(in_memory.ok()) << in_memory.status();
+  ASSERT_EQ(from_file->size(), 2u);
+  ASSERT_EQ(in_memory->size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    SCOPED_TRACE(i);
+    const LaneFlatnessReport& a = (*from_file)[i];
+    const LaneFlatnessReport& b = (*in_memory)[i];
+    EXPECT_FALSE(a.pass);
+    EXPECT_EQ(a.lane, b.lane);
+    EXPECT_EQ(a.pass, b.pass);
+    EXPECT_EQ(a.checks, b.checks);
+    EXPECT_EQ(a.failed_checks, b.failed_checks);
+    ExpectSameFinding(a.worst, b.worst);
+    EXPECT_EQ(a.length_m, b.length_m);
+    EXPECT_EQ(a.samples, b.samples);
+    EXPECT_EQ(a.samples_without_data, b.samples_without_data);
+  }
+  // The loop leaves the floor (y > 7.25) and crosses the holes.
+  EXPECT_GT((*from_file)[0].samples_without_data, 3 * 75);
+  EXPECT_LE(recorder.largest_window(), 256 * 256);
 }
 
 }  // namespace

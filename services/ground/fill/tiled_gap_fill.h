@@ -1,0 +1,39 @@
+#ifndef SCANFORGE_SERVICES_GROUND_FILL_TILED_GAP_FILL_H_
+#define SCANFORGE_SERVICES_GROUND_FILL_TILED_GAP_FILL_H_
+
+#include "absl/status/statusor.h"
+#include "services/ground/fill/gap_fill.h"
+#include "services/ground/raster/grid_file.h"
+#include "services/ground/raster/grid_source.h"
+
+namespace scanforge {
+
+// FillGaps over a grid too large to hold: block by block, each block filled inside a window of
+// `halo_cells` around it, so a pass holds `threads` windows of (block + 2 halo)² cells and an
+// overview, whatever the floor's size.
+//
+// Every gap that lies within its block's window (at most halo_cells beyond the block) is filled
+// exactly as FillGaps fills it on the whole grid. A larger gap reaches the window's edge; there it
+// takes its boundary values from an overview — the grid at 1:overview_factor (or coarser, to stay
+// within max_overview_cells), each overview cell the mean of its cells with data, gap-filled by
+// FillGaps with the same options — so blocks of one large gap join without a seam but follow the
+// overview at their window's edge. Where the overview itself has no data (its gap touches the
+// border or exceeds max_hole_area_m2) the fine gap is left empty, as FillGaps leaves it.
+struct TiledGapFillOptions {
+  GapFillOptions gaps;
+  int block_cells = 1024;  // block side
+  // 2.56 m at 1 cm: most holes under pallets, columns and scan shadows fill exactly.
+  int halo_cells = 256;
+  int overview_factor = 8;  // at least; raised to fit max_overview_cells
+  int64_t max_overview_cells = int64_t{4} << 20;
+  int threads = 2;
+};
+
+// Fills `heights` into `out` (same frame; every cell written). Stats as FillGaps's, counted per
+// block (a gap wider than a window may count in each block it reaches); seconds over the call.
+absl::StatusOr<GapFillStats> FillGapsTiled(const GridSource& heights, GridFile& out,
+                                           const TiledGapFillOptions& options);
+
+}  // namespace scanforge
+
+#endif  // SCANFORGE_SERVICES_GROUND_FILL_TILED_GAP_FILL_H_
