@@ -7,10 +7,13 @@
 //       holed grid as DIR/holes.sgrd (SAGA GIS native grid) for saga_cmd and DIR/ours.sgrd.
 //   gap_fill_bench --resolution=0.01 --evaluate=FILLED.sgrd --method=NAME --seconds=T
 //       rebuilds the same floor and prints the row for a grid some other tool filled.
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <numbers>
@@ -30,7 +33,9 @@
 #include "absl/strings/str_split.h"
 #include "absl/strings/string_view.h"
 #include "services/ground/fill/gap_fill.h"
+#include "services/ground/fill/tiled_gap_fill.h"
 #include "services/ground/height_grid.h"
+#include "services/ground/raster/grid_file.h"
 
 ABSL_FLAG(double, resolution, 0.01, "grid resolution in metres");
 ABSL_FLAG(uint64_t, seed, 7, "seed of the hole layout and the noise");
@@ -360,6 +365,35 @@ int Main() {
                 stats->holes_found, stats->holes_filled, stats->cells_filled,
                 stats->cells_left_empty, stats->max_iterations);
   PrintRow("scanforge FillGaps", floor, filled, stats->seconds);
+
+  // The same floor block by block through a file, as the ground job fills it.
+  const std::string tiled_path =
+      std::filesystem::temp_directory_path() / absl::StrCat("gap_fill_bench.", getpid(), ".f32");
+  absl::StatusOr<std::unique_ptr<GridFile>> tiled_file =
+      GridFile::Create(tiled_path, floor.holes.frame());
+  absl::StatusOr<GapFillStats> tiled_stats =
+      tiled_file.ok()
+          ? FillGapsTiled(InMemoryGridSource(floor.holes), **tiled_file, TiledGapFillOptions{})
+          : tiled_file.status();
+  absl::StatusOr<HeightGrid> tiled =
+      tiled_stats.ok() ? ReadWindow(**tiled_file, 0, 0, floor.holes.width(), floor.holes.height())
+                       : tiled_stats.status();
+  std::filesystem::remove(tiled_path);
+  if (!tiled.ok()) {
+    absl::FPrintF(stderr, "FillGapsTiled: %s\n", tiled.status().ToString());
+    return 1;
+  }
+  double largest_difference = 0;
+  for (size_t i = 0; i < filled.values().size(); ++i) {
+    const float a = filled.values()[i], b = tiled->values()[i];
+    if (std::isnan(a) != std::isnan(b)) largest_difference = INFINITY;
+    if (!std::isnan(a) && !std::isnan(b)) {
+      largest_difference = std::max(largest_difference, static_cast<double>(std::abs(a - b)));
+    }
+  }
+  absl::FPrintF(stderr, "scanforge FillGapsTiled: %d cells filled, %.3g mm at most from FillGaps\n",
+                tiled_stats->cells_filled, largest_difference * 1e3);
+  PrintRow("scanforge FillGapsTiled", floor, *tiled, tiled_stats->seconds);
   if (!out_dir.empty()) {
     if (absl::Status s = WriteSagaGrid(filled, out_dir + "/ours.sgrd"); !s.ok()) {
       absl::FPrintF(stderr, "%s\n", s.ToString());

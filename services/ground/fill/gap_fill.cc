@@ -326,7 +326,7 @@ absl::Status Validate(const HeightGrid& grid, const GapFillOptions& options) {
 }  // namespace
 
 absl::StatusOr<GapFillStats> FillGaps(HeightGrid& grid, const GapFillOptions& options,
-                                      const GapTally& tally) {
+                                      const GapScope& scope) {
   const auto start = std::chrono::steady_clock::now();
   if (absl::Status status = Validate(grid, options); !status.ok()) return status;
 
@@ -374,29 +374,30 @@ absl::StatusOr<GapFillStats> FillGaps(HeightGrid& grid, const GapFillOptions& op
 
     const int64_t size = static_cast<int64_t>(cells.size());
     const bool counted =
-        tally.Contains(static_cast<int>(seed % width), static_cast<int>(seed / width));
-    int64_t tallied = 0;  // the gap's cells inside the tally
+        scope.Contains(static_cast<int>(seed % width), static_cast<int>(seed / width));
+    int64_t inside = 0;  // the gap's cells inside the scope
     for (int64_t index : cells) {
-      tallied += tally.Contains(static_cast<int>(index % width), static_cast<int>(index / width));
+      inside += scope.Contains(static_cast<int>(index % width), static_cast<int>(index / width));
     }
+    if (inside == 0) continue;
     if (touches_border && !options.fill_border_holes) {
-      stats.cells_left_empty += tallied;
+      stats.cells_left_empty += inside;
       continue;
     }
     stats.holes_found += counted;
     if (options.max_hole_area_m2 > 0 && static_cast<double>(size) * cell_area > max_area) {
-      stats.cells_left_empty += tallied;
+      stats.cells_left_empty += inside;
       continue;
     }
     std::sort(cells.begin(), cells.end());
     for (int64_t i = 0; i < size; ++i) local_index[cells[i]] = static_cast<int32_t>(i);
     int iterations = 0;
     if (!solver.Fill(grid, cells, local_index, iterations)) {
-      stats.cells_left_empty += tallied;
+      stats.cells_left_empty += inside;
       continue;
     }
     stats.holes_filled += counted;
-    stats.cells_filled += tallied;
+    stats.cells_filled += inside;
     stats.max_iterations = std::max(stats.max_iterations, iterations);
   }
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

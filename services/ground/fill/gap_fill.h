@@ -54,10 +54,11 @@ struct GapFillStats {
   double seconds = 0;
 };
 
-// The cells whose gaps a call counts in its GapFillStats, for a grid that is a window of a larger
-// one (FillGapsTiled: a block inside its halo): a gap counts where its first cell in row-major
-// order lies, and cells_filled / cells_left_empty count the cells inside. Default: every cell.
-struct GapTally {
+// The part of a grid whose gaps a call fills, for a grid that is a window of a larger one
+// (FillGapsTiled: a block inside its halo). Gaps without a cell inside are left as they are and
+// not counted; a gap counts where its first cell in row-major order lies, and cells_filled /
+// cells_left_empty count the cells inside. Default: every cell.
+struct GapScope {
   int col0 = 0;
   int row0 = 0;
   int cols = std::numeric_limits<int>::max();
@@ -72,7 +73,7 @@ struct GapTally {
 // options, a non-positive or non-finite resolution, a value array that does not match the frame,
 // more than 2^31 - 1 cells, or an infinite height; the grid is then unchanged.
 absl::StatusOr<GapFillStats> FillGaps(HeightGrid& grid, const GapFillOptions& options,
-                                      const GapTally& tally = {});
+                                      const GapScope& scope = {});
 
 }  // namespace scanforge
 

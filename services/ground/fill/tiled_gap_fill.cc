@@ -131,13 +131,13 @@ absl::StatusOr<GapFillStats> FillGapsTiled(const GridSource& heights, GridFile& 
         ReadWindow(heights, window.col0, window.row0, window.cols, window.rows);
     if (!cells.ok()) return cells.status();
     BoundByOverview(frame, window, *overview, factor, *cells);
-    // The overview's edge values count as data of the window, not as filled cells: they are not
-    // written back (only the block is).
-    const GapTally tally{block.col0 - window.col0, block.row0 - window.row0, block.cols,
+    // Only the gaps reaching into the block are solved, and only the block is written back (the
+    // overview's edge values are the window's, not the grid's).
+    const GapScope scope{block.col0 - window.col0, block.row0 - window.row0, block.cols,
                          block.rows};
-    absl::StatusOr<GapFillStats> stats = FillGaps(*cells, options.gaps, tally);
+    absl::StatusOr<GapFillStats> stats = FillGaps(*cells, options.gaps, scope);
     if (!stats.ok()) return stats.status();
-    if (absl::Status s = out.WriteWindow(*cells, window.col0, window.row0, tally.col0, tally.row0,
+    if (absl::Status s = out.WriteWindow(*cells, window.col0, window.row0, scope.col0, scope.row0,
                                          block.cols, block.rows);
         !s.ok()) {
       return s;
