@@ -28,8 +28,9 @@ fi
 if [[ -z "$only" || "$only" == ground ]]; then
   echo "== ground_bench (bench/ground/README.md)"
   "${BUILD_DIR}/bench/ground/ground_bench" --scenes='10M;100M'
-  "${BUILD_DIR}/bench/ground/ground_bench" --scenes='scans8;scans15;scans24' \
-    --series_tile_cache_mib=256
+  "${BUILD_DIR}/bench/ground/ground_bench" --scenes='scans8;scans15;scans24;scans48'
+  echo "== the whole ground job's memory (bench/ground/job_memory.sh)"
+  bash bench/ground/job_memory.sh "${BUILD_DIR}"
   echo "== pmf_compare (bench/ground/README.md)"
   "${BUILD_DIR}/bench/ground/pmf_compare" --exact_voxels_mm=200,100,50 --timeout_s=120
 fi

@@ -42,6 +42,7 @@
 #include "absl/strings/strip.h"
 #include "bench/ground/ground_quality.h"
 #include "common/util/flags.h"
+#include "services/ground/candidate_cache.h"
 #include "services/ground/ground_options.h"
 #include "services/ground/ground_segmentation.h"
 #include "tools/simulate/labels.h"
@@ -50,7 +51,8 @@
 ABSL_FLAG(std::string, scenes, "10M;100M;series",
           "Semicolon-separated scenes: 10M (16 x 12 m hall, 7 m station grid, 2.5 mrad: about "
           "10.6 M points), 100M (21 x 21 m, 7 m grid, 1.2 mrad: about 103 M points), scans4, "
-          "scans8, scans15, scans24 (14 x 14, 28 x 14, 28 x 28, 42 x 28 m at 2.5 mrad: a hall "
+          "scans8, scans15, scans24, scans48 (14 x 14, 28 x 14, 28 x 28, 42 x 28, 56 x 42 m at 2.5 "
+          "mrad: a hall "
           "that grows with the stations at a constant 49 m2 per station), series (= scans4; "
           "scans8; scans15), or a custom LENGTHxWIDTH@STEP_MRAD[/SPACING_M], e.g. 20x14@1.2/7.");
 ABSL_FLAG(int64_t, tile_cache_mib, 768,
@@ -123,6 +125,8 @@ absl::StatusOr<std::vector<Scene>> ParseScenes(absl::string_view list) {
       scenes.push_back({"scans15", 28, 28, 2.5, 7, series_cache});
     } else if (name == "scans24") {
       scenes.push_back({"scans24", 42, 28, 2.5, 7, series_cache});
+    } else if (name == "scans48") {
+      scenes.push_back({"scans48", 56, 42, 2.5, 7, series_cache});
     } else {
       absl::StatusOr<Scene> custom = ParseCustomScene(name, cache);
       if (!custom.ok()) return custom.status();
@@ -156,6 +160,7 @@ struct PhaseFigures {
   char name[40] = {};
   uint64_t points_in = 0, points_out = 0;
   double seconds = 0;
+  CandidateCache::Traffic cache{};
 };
 
 struct SceneFigures {
@@ -311,6 +316,7 @@ SceneFigures RunScene(const Scene& scene, const std::string& dir) {
     out.points_in = phase.points_in;
     out.points_out = phase.points_out;
     out.seconds = phase.seconds;
+    out.cache = phase.cache;
   }
   figures.strict.Set(c);
   figures.tolerant.Set(quality->tolerant);
@@ -351,14 +357,18 @@ void PrintScene(const Scene& scene, const SceneFigures& f) {
       points / std::max(f.ingest_seconds, 1e-9) / 1e6,
       static_cast<double>(f.store_bytes) / (1 << 20),
       static_cast<double>(f.store_bytes) / std::max(points, 1.0));
-  std::printf("  %-26s %14s %14s %9s %12s\n", "phase", "points in", "points out", "seconds",
-              "M in/s");
+  // loads / MiB read / MiB written: the candidate cache's scratch traffic (GroundPhase::cache).
+  std::printf("  %-26s %14s %14s %9s %12s %7s %9s %9s\n", "phase", "points in", "points out",
+              "seconds", "M in/s", "loads", "MiB read", "MiB wrtn");
   for (int i = 0; i < f.phase_count; ++i) {
     const PhaseFigures& p = f.phases[i];
-    std::printf("  %-26s %14llu %14llu %9.2f %12.2f\n", p.name,
+    std::printf("  %-26s %14llu %14llu %9.2f %12.2f %7lld %9.1f %9.1f\n", p.name,
                 static_cast<unsigned long long>(p.points_in),
                 static_cast<unsigned long long>(p.points_out), p.seconds,
-                static_cast<double>(p.points_in) / std::max(p.seconds, 1e-9) / 1e6);
+                static_cast<double>(p.points_in) / std::max(p.seconds, 1e-9) / 1e6,
+                static_cast<long long>(p.cache.loads),
+                static_cast<double>(p.cache.bytes_loaded) / (1 << 20),
+                static_cast<double>(p.cache.bytes_stored) / (1 << 20));
   }
   const double end_to_end = f.segment_seconds + f.classify_seconds;
   std::printf("  %-26s %14llu %14s %9.2f %12.2f\n", "segment (Run, phases 1-6)",

@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
-#include "common/util/file.h"
 
 namespace scanforge {
 namespace {
@@ -17,6 +16,18 @@ absl::Status WriteScratch(const std::string& path, const std::string& bytes) {
   out.close();
   if (!out) return absl::UnavailableError(absl::StrCat("writing scratch file ", path));
   return absl::OkStatus();
+}
+
+// One read into a buffer of the file's size: streaming the file into a stringstream regrows and
+// copies its buffer, which made reading a tile back twenty times slower (200 ms for 30 MB).
+absl::StatusOr<std::string> ReadScratch(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return absl::UnavailableError(absl::StrCat("opening scratch file ", path));
+  std::string bytes(static_cast<size_t>(in.tellg()), '\0');
+  in.seekg(0);
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!in) return absl::UnavailableError(absl::StrCat("reading scratch file ", path));
+  return bytes;
 }
 
 }  // namespace
@@ -42,41 +53,55 @@ std::string CandidateCache::PathOf(const Key& key) const {
   return absl::StrCat(dir_, "/", key.tile.tx, "_", key.tile.ty, "_", key.part, ".cand");
 }
 
+std::list<CandidateCache::Key>& CandidateCache::LruOf(const Key& key) {
+  return key.part == kWhole ? lru_whole_ : lru_halos_;
+}
+
 void CandidateCache::Touch(const Key& key, Entry& entry) {
-  lru_.erase(entry.lru);
-  lru_.push_front(key);
-  entry.lru = lru_.begin();
+  std::list<Key>& lru = LruOf(key);
+  lru.erase(entry.lru);
+  lru.push_front(key);
+  entry.lru = lru.begin();
 }
 
 absl::Status CandidateCache::Evict() {
-  while (resident_bytes_ > capacity_ && lru_.size() > 1) {
-    const Key key = lru_.back();
-    Entry& entry = entries_.at(key);
-    if (!entry.on_disk) {
-      if (absl::Status s = WriteScratch(PathOf(key), entry.tile->Serialize()); !s.ok()) return s;
+  for (std::list<Key>* lru : {&lru_whole_, &lru_halos_}) {
+    while (resident_bytes_ > capacity_ && lru->size() > 1) {
+      const Key key = lru->back();
+      Entry& entry = entries_.at(key);
+      lru->pop_back();
+      entry.lru = lru->end();
+      resident_bytes_ -= static_cast<int64_t>(entry.tile->bytes());
+      const std::shared_ptr<const CandidateTile> tile = std::move(entry.tile);
+      entry.held = tile;
+      if (entry.on_disk || entry.storing) continue;
+      // Written without the lock, so that one thread's disk traffic does not stall the others;
+      // a reader meanwhile gets the tile back from `held`, which `tile` keeps alive.
+      entry.storing = true;
+      mu_.Unlock();
+      const std::string bytes = tile->Serialize();
+      absl::Status written = WriteScratch(PathOf(key), bytes);
+      mu_.Lock();
+      entry.storing = false;
+      if (!written.ok()) {
+        if (entry.tile == nullptr) Insert(key, tile);
+        return written;
+      }
       entry.on_disk = true;
+      ++traffic_.stores;
+      traffic_.bytes_stored += static_cast<int64_t>(bytes.size());
     }
-    resident_bytes_ -= static_cast<int64_t>(entry.tile->bytes());
-    entry.held = entry.tile;
-    entry.tile.reset();
-    lru_.pop_back();
-    entry.lru = lru_.end();
   }
   return absl::OkStatus();
 }
 
 void CandidateCache::Insert(const Key& key, std::shared_ptr<const CandidateTile> tile) {
-  auto [it, inserted] = entries_.try_emplace(key);
-  Entry& entry = it->second;
-  if (!inserted && entry.tile != nullptr) {
-    resident_bytes_ -= static_cast<int64_t>(entry.tile->bytes());
-    lru_.erase(entry.lru);
-  }
+  Entry& entry = entries_[key];
   entry.tile = std::move(tile);
   entry.held.reset();
-  entry.on_disk = false;
-  lru_.push_front(key);
-  entry.lru = lru_.begin();
+  std::list<Key>& lru = LruOf(key);
+  lru.push_front(key);
+  entry.lru = lru.begin();
   resident_bytes_ += static_cast<int64_t>(entry.tile->bytes());
 }
 
@@ -92,6 +117,10 @@ absl::Status CandidateCache::Put(CandidateTile tile) {
   }
   auto whole = std::make_shared<const CandidateTile>(std::move(tile));
   absl::MutexLock lock(&mu_);
+  if (entries_.contains(Key{coord, kWhole})) {
+    return absl::AlreadyExistsError(
+        absl::StrCat("candidate tile ", coord.tx, ",", coord.ty, " is already in the cache"));
+  }
   for (auto& [part, halo] : halos) Insert(Key{coord, part}, std::move(halo));
   Insert(Key{coord, kWhole}, std::move(whole));
   return Evict();
@@ -111,25 +140,31 @@ absl::StatusOr<std::shared_ptr<const CandidateTile>> CandidateCache::Fetch(const
   auto it = entries_.find(key);
   if (it == entries_.end()) return std::shared_ptr<const CandidateTile>();
   Entry& entry = it->second;
+  // Another thread reading this entry back: its copy, rather than a second read.
+  mu_.Await(absl::Condition(
+      +[](Entry* e) { return !e->loading; }, &entry));
   if (entry.tile != nullptr) {
     Touch(key, entry);
     return entry.tile;
   }
-  entry.tile = entry.held.lock();
-  if (entry.tile == nullptr) {
-    absl::StatusOr<std::string> bytes = ReadFileToString(PathOf(key), "candidate tile");
-    if (!bytes.ok()) return bytes.status();
-    absl::StatusOr<CandidateTile> parsed = CandidateTile::Parse(*bytes);
+  std::shared_ptr<const CandidateTile> tile = entry.held.lock();
+  if (tile == nullptr) {
+    // Read without the lock, as Evict writes.
+    entry.loading = true;
+    mu_.Unlock();
+    absl::StatusOr<std::string> bytes = ReadScratch(PathOf(key));
+    absl::StatusOr<CandidateTile> parsed =
+        bytes.ok() ? CandidateTile::Parse(*bytes) : absl::StatusOr<CandidateTile>(bytes.status());
+    if (parsed.ok()) tile = std::make_shared<const CandidateTile>(*std::move(parsed));
+    mu_.Lock();
+    entry.loading = false;
     if (!parsed.ok()) return parsed.status();
-    entry.tile = std::make_shared<const CandidateTile>(*std::move(parsed));
-    ++loads_;
+    ++traffic_.loads;
+    traffic_.bytes_loaded += static_cast<int64_t>(bytes->size());
   }
-  lru_.push_front(key);
-  entry.lru = lru_.begin();
-  resident_bytes_ += static_cast<int64_t>(entry.tile->bytes());
-  std::shared_ptr<const CandidateTile> result = entry.tile;
+  Insert(key, tile);
   if (absl::Status s = Evict(); !s.ok()) return s;
-  return result;
+  return tile;
 }
 
 bool CandidateCache::Resident(TileCoord tile) const {
@@ -138,9 +173,9 @@ bool CandidateCache::Resident(TileCoord tile) const {
   return it != entries_.end() && it->second.tile != nullptr;
 }
 
-int64_t CandidateCache::loads() const {
+CandidateCache::Traffic CandidateCache::traffic() const {
   absl::MutexLock lock(&mu_);
-  return loads_;
+  return traffic_;
 }
 
 }  // namespace scanforge

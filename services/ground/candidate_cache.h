@@ -16,7 +16,9 @@ namespace scanforge {
 // The down-sampled tiles between phases, and each tile's eight halos: the most recently used
 // ones in memory up to a byte budget, the others in a scratch directory on local disk (removed
 // with the cache). This is the thesis's "full point cloud on disk, chunks loaded and unloaded as
-// requested" (§3.3.4). Thread-safe.
+// requested" (§3.3.4). Whole tiles are evicted before halos: the halos are a few per cent of
+// the bytes, and every window of a pass over the tiles needs its neighbours' halos, so keeping
+// them saves eight small reads for each tile read back. Thread-safe.
 class CandidateCache {
  public:
   // Halos are `halo_cells` index cells deep: as far as the neighbourhood queries reach.
@@ -25,7 +27,7 @@ class CandidateCache {
                                                                 int halo_cells);
   ~CandidateCache();
 
-  // Adds a tile and its halos.
+  // Adds a tile and its halos; each tile once.
   absl::Status Put(CandidateTile tile);
   // The tile, or nullptr when the survey has no candidates there.
   absl::StatusOr<std::shared_ptr<const CandidateTile>> Get(TileCoord tile);
@@ -36,7 +38,18 @@ class CandidateCache {
   // an LRU cache smaller than the survey is not swept empty before it is used.
   bool Resident(TileCoord tile) const;
 
-  int64_t loads() const;  // tiles read back from disk
+  // What went to the scratch files and came back from them so far (tiles and halos).
+  struct Traffic {
+    int64_t loads = 0;
+    int64_t bytes_loaded = 0;
+    int64_t stores = 0;
+    int64_t bytes_stored = 0;
+    Traffic operator-(const Traffic& before) const {
+      return {loads - before.loads, bytes_loaded - before.bytes_loaded, stores - before.stores,
+              bytes_stored - before.bytes_stored};
+    }
+  };
+  Traffic traffic() const;
 
  private:
   // A whole tile (part 4) or one of its halos (part (dx + 1) + 3 (dy + 1)).
@@ -51,6 +64,8 @@ class CandidateCache {
     // An evicted tile that a reader still holds: handed out again rather than read twice.
     std::weak_ptr<const CandidateTile> held;
     bool on_disk = false;
+    bool loading = false;  // being read back, without the lock
+    bool storing = false;  // being written out, without the lock
     std::list<Key>::iterator lru;
   };
 
@@ -60,6 +75,7 @@ class CandidateCache {
   void Insert(const Key& key, std::shared_ptr<const CandidateTile> tile)
       ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_);
   absl::StatusOr<std::shared_ptr<const CandidateTile>> Fetch(const Key& key);
+  std::list<Key>& LruOf(const Key& key) ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_);
   void Touch(const Key& key, Entry& entry) ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_);
   absl::Status Evict() ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_);
 
@@ -68,9 +84,11 @@ class CandidateCache {
   const int halo_cells_;
   mutable absl::Mutex mu_;
   std::map<Key, Entry> entries_ ABSL_GUARDED_BY(mu_);
-  std::list<Key> lru_ ABSL_GUARDED_BY(mu_);  // front = most recent; resident tiles only
+  // Front = most recent; resident entries only.
+  std::list<Key> lru_whole_ ABSL_GUARDED_BY(mu_);
+  std::list<Key> lru_halos_ ABSL_GUARDED_BY(mu_);
   int64_t resident_bytes_ ABSL_GUARDED_BY(mu_) = 0;
-  int64_t loads_ ABSL_GUARDED_BY(mu_) = 0;
+  Traffic traffic_ ABSL_GUARDED_BY(mu_);
 };
 
 }  // namespace scanforge

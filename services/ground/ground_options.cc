@@ -1,5 +1,7 @@
 #include "services/ground/ground_options.h"
 
+#include <algorithm>
+
 #include "absl/strings/str_cat.h"
 
 namespace scanforge {
@@ -27,8 +29,25 @@ absl::Status GroundOptions::Validate() const {
         Positive("same_station", virtual_point_filter.same_station_m, 10),
         Positive("voxel_size", voxel_size, 0.5), Positive("normal_radius", normal_radius, 1),
         Positive("nu", normal_nu, 100), Positive("grow_radius", grow_radius, 1),
-        Positive("grid_resolution", grid_resolution, 1)}) {
+        Positive("grid_resolution", grid_resolution, 1),
+        Positive("wall_foot_floor_radius", wall_foot_floor_radius, 1),
+        Positive("range_noise", range_noise, 0.1)}) {
     if (!s.ok()) return s;
+  }
+  // Classification fits the floor over the tile's halos, which reach as far as phases 4 and 5.
+  if (wall_foot_floor_radius + voxel_size > std::max(normal_radius, grow_radius)) {
+    return absl::InvalidArgumentError(
+        "wall_foot_floor_radius: plus voxel_size, must not exceed the larger of normal_radius "
+        "and grow_radius");
+  }
+  if (!(wall_foot_tolerance >= 0 && wall_foot_tolerance <= 0.1)) {
+    return absl::InvalidArgumentError("wall_foot_tolerance: must be in [0, 0.1] m");
+  }
+  if (!(wall_foot_sigmas >= 0 && wall_foot_sigmas <= 10)) {
+    return absl::InvalidArgumentError("wall_foot_sigmas: must be in [0, 10]");
+  }
+  if (!(range_noise_per_m >= 0 && range_noise_per_m <= 0.01)) {
+    return absl::InvalidArgumentError("range_noise_per_m: must be in [0, 0.01]");
   }
   if (normal_nu < 1) return absl::InvalidArgumentError("nu: must be >= 1 (thesis: ν > 1)");
   if (normal_min_neighbours < 3) {

@@ -38,9 +38,19 @@ struct GroundOptions {
   double grow_radius = 0.05;
 
   // Classification of the survey points: each takes its voxel's verdict, except in a ground
-  // voxel where a steep surface rises beside or above it (a wall's or a box's foot): there,
-  // points more than this (m) above the voxel's centroid are the surface's, not the floor's.
-  double wall_foot_tolerance = 0.001;
+  // voxel where something not ground rises beside or above it (a wall's or a box's foot, whose
+  // lowest millimetres share the voxel with the floor). There a point is floor only within
+  // wall_foot_sigmas × √(wall_foot_tolerance² + σ_z²) above the floor plane fitted over the
+  // other ground voxels within wall_foot_floor_radius (m), σ_z being its range noise projected
+  // on z. The tolerance (m, 1σ) is the fitted plane's own error and the slab's roughness under
+  // it; 2σ gives up under 1 % of the floor points at such feet.
+  double wall_foot_tolerance = 0.0005;
+  double wall_foot_sigmas = 2;
+  double wall_foot_floor_radius = 0.025;
+  // The scanner's range noise, 1σ = range_noise + range_noise_per_m × range (a datasheet's
+  // "1 mm + 10 ppm"): along a steep ray it is height noise, along a grazing one barely any.
+  double range_noise = 0.001;
+  double range_noise_per_m = 1e-5;
 
   // Phase 6 (§3.3.5): the height grid's cell (Δ_r, 1 cm), the lowest ground point per cell.
   double grid_resolution = 0.01;

@@ -1,6 +1,7 @@
 #include "services/ground/ground_segmentation.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <optional>
 
 #include "absl/container/flat_hash_map.h"
+#include "absl/container/inlined_vector.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
@@ -24,7 +26,7 @@ constexpr int64_t kMaxGridCells = int64_t{1} << 31;
 constexpr int kHaloCells = 2;
 // Warn when more than 1 / kUnreachedWarning of the level candidates are not reached.
 constexpr uint64_t kUnreachedWarning = 50;
-constexpr double kWallFootReach = 0.05;  // m above a ground voxel searched for a steep surface
+constexpr double kWallFootReach = 0.05;  // m above a ground voxel searched for what is not ground
 
 class PhaseTimer {
  public:
@@ -83,6 +85,134 @@ class TileCones {
   int side_;
   std::vector<ConeVolume::Region> regions_;
 };
+
+// A foot voxel: a ground voxel with something not ground beside it or above it (a wall, a box, a
+// rack foot, a person), whose lowest millimetres share the voxel with the floor; the floor there
+// is the plane z + gx (x - cx) + gy (y - cy), (cx, cy) relative to the tile's origin.
+struct FootFloor {
+  float cx, cy, z, gx, gy;
+};
+
+// What the classification knows of one candidate voxel.
+struct VoxelClass {
+  static constexpr uint32_t kNoFoot = ~uint32_t{0};
+  PointVerdict verdict;
+  uint32_t foot = kNoFoot;  // index into TileClasses::feet
+};
+
+struct TileClasses {
+  absl::flat_hash_map<uint64_t, VoxelClass> voxels;
+  std::vector<FootFloor> feet;
+};
+
+// The floor under the foot voxel `i` of the window's centre tile: the plane through the clean
+// ground voxels (`clean`) within `radius`, weighted by their points, no steeper than I_max (a
+// steeper fit leans on what stands there); flat where they span no plane; the voxel's own
+// centroid where there are none.
+template <typename Clean>
+FootFloor FitFloor(const TileWindow& window, uint32_t i, double radius, double max_slope,
+                   Clean&& clean) {
+  const CandidateTile& center = window.center();
+  const double voxel = center.layout.voxel_size;
+  FootFloor floor{center.x[i], center.y[i], center.z[i], 0, 0};
+  double w = 0, sx = 0, sy = 0, sz = 0, sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0;
+  window.ForEachWithin(center.WorldX(i), center.WorldY(i), center.z[i], radius,
+                       [&](int slot, uint32_t j, float dx, float dy, float dz) {
+                         if (!clean(slot, j)) return;
+                         const double n = window.tile(slot)->count[j];
+                         w += n, sx += n * dx, sy += n * dy, sz += n * dz;
+                         sxx += n * dx * dx, sxy += n * dx * dy, syy += n * dy * dy;
+                         sxz += n * dx * dz, syz += n * dy * dz;
+                       });
+  if (w == 0) return floor;
+  const double mx = sx / w, my = sy / w, mz = sz / w;
+  const double cxx = sxx / w - mx * mx, cxy = sxy / w - mx * my, cyy = syy / w - my * my;
+  const double cxz = sxz / w - mx * mz, cyz = syz / w - my * mz;
+  const double det = cxx * cyy - cxy * cxy;
+  double gx = 0, gy = 0;
+  // A tilt only from support spread at least a voxel's width each way.
+  if (det > std::pow(voxel * voxel / 12, 2)) {
+    gx = (cxz * cyy - cyz * cxy) / det;
+    gy = (cyz * cxx - cxz * cxy) / det;
+    const double slope = std::hypot(gx, gy);
+    if (slope > max_slope) gx *= max_slope / slope, gy *= max_slope / slope;
+  }
+  floor.z = static_cast<float>(center.z[i] + mz - gx * mx - gy * my);
+  floor.gx = static_cast<float>(gx);
+  floor.gy = static_cast<float>(gy);
+  return floor;
+}
+
+// The verdicts of the window's centre tile's voxels, and the floor under each foot voxel. The
+// window's halos let a wall just across a tile border, or the floor beyond it, count.
+TileClasses ClassifyVoxels(const TileWindow& window, const GroundTiles& tiles,
+                           const GroundOptions& options) {
+  const CandidateTile& center = window.center();
+  const double voxel = center.layout.voxel_size;
+  const int64_t reach = std::max<int64_t>(1, std::lround(kWallFootReach / voxel));
+  std::array<const GroundTileState*, 9> states{};
+  for (int slot = 0; slot < 9; ++slot) {
+    if (window.tile(slot) != nullptr) states[slot] = tiles.Find(window.tile(slot)->layout.tile);
+  }
+  auto ground = [&](int slot, uint32_t i) {
+    return states[slot] != nullptr && states[slot]->member.Test(window.tile(slot)->Source(i));
+  };
+  // Voxel indices in one frame for all the window's tiles.
+  auto world_voxel = [&](const CandidateTile& t, uint32_t i) {
+    VoxelIndex k = CandidateLayout::Unpack(t.voxel[i]);
+    k.x += std::lround(t.layout.origin_x() / voxel);
+    k.y += std::lround(t.layout.origin_y() / voxel);
+    return k;
+  };
+  // The heights (voxel z) of the voxels not ground in each voxel column: steep ones, and level
+  // ones the grow did not reach (a wall near a station, where V holds only its lowest
+  // centimetre, fits level).
+  absl::flat_hash_map<std::pair<int64_t, int64_t>, absl::InlinedVector<int64_t, 4>> others;
+  for (int slot = 0; slot < 9; ++slot) {
+    const CandidateTile* t = window.tile(slot);
+    for (uint32_t i = 0; t != nullptr && i < t->size(); ++i) {
+      if (ground(slot, i)) continue;
+      const VoxelIndex k = world_voxel(*t, i);
+      others[{k.x, k.y}].push_back(k.z);
+    }
+  }
+  std::array<std::vector<bool>, 9> foot;
+  for (int slot = 0; slot < 9; ++slot) {
+    const CandidateTile* t = window.tile(slot);
+    if (t == nullptr) continue;
+    foot[slot].resize(t->size());
+    for (uint32_t i = 0; i < t->size(); ++i) {
+      if (!ground(slot, i)) continue;
+      const VoxelIndex k = world_voxel(*t, i);
+      bool rises = false;
+      for (int64_t dy = -1; dy <= 1 && !rises; ++dy) {
+        for (int64_t dx = -1; dx <= 1 && !rises; ++dx) {
+          auto it = others.find({k.x + dx, k.y + dy});
+          if (it == others.end()) continue;
+          for (int64_t z : it->second) rises |= z >= k.z && z <= k.z + reach;
+        }
+      }
+      foot[slot][i] = rises;
+    }
+  }
+  const GroundTileState& state = *states[TileWindow::kCenter];
+  TileClasses classes;
+  classes.voxels.reserve(center.size());
+  for (uint32_t i = 0; i < center.size(); ++i) {
+    VoxelClass v;
+    v.verdict = state.member.Test(i) ? PointVerdict::kGround
+                : state.keep.Test(i) ? PointVerdict::kNotReached
+                                     : PointVerdict::kSteepNormal;
+    if (foot[TileWindow::kCenter][i]) {
+      v.foot = static_cast<uint32_t>(classes.feet.size());
+      classes.feet.push_back(
+          FitFloor(window, i, options.wall_foot_floor_radius, options.max_slope(),
+                   [&](int slot, uint32_t j) { return ground(slot, j) && !foot[slot][j]; }));
+    }
+    classes.voxels[center.voxel[i]] = v;
+  }
+  return classes;
+}
 
 }  // namespace
 
@@ -238,12 +368,17 @@ absl::Status GroundSegmentation::FilterNormals(const GroundMonitor& monitor, Gro
   options.crease_margin = options_.normal_crease_margin;
   std::atomic<uint64_t> kept{0}, dropped{0}, without{0}, creases{0};
   std::atomic<size_t> done{0};
+  const CandidateCache::Traffic traffic = cache_->traffic();
+  // Phase 5's seeds are searched here, on each tile as its keep bits are set, while it is in
+  // memory: a pass of their own would read a cache smaller than the survey back once more.
+  SeedFinder seeds(result.selection.inliers, survey_->record().tile_size());
   const std::vector<GroundTileState*> states = ResidentFirst();
   absl::Status status = ParallelFor(states.size(), options_.threads, [&](size_t t) {
     if (absl::Status s = CheckStop(monitor); !s.ok()) return s;
     absl::StatusOr<TileWindow> window = TileWindow::Load(*cache_, states[t]->coord);
     if (!window.ok()) return window.status();
     const NormalFilterCounts counts = scanforge::FilterNormals(*window, options, states[t]->keep);
+    seeds.Add(*states[t], window->center());
     kept += counts.kept + counts.without_normal;
     dropped += counts.dropped;
     without += counts.without_normal;
@@ -256,6 +391,8 @@ absl::Status GroundSegmentation::FilterNormals(const GroundMonitor& monitor, Gro
   if (!status.ok()) return status;
   phase.points_in = kept + dropped;
   phase.points_out = kept;
+  phase.cache = cache_->traffic() - traffic;
+  result.seeds = std::move(seeds).Result();
   result.crease_points = creases;
   if (without > 0) {
     result.warnings.push_back(
@@ -268,10 +405,7 @@ absl::Status GroundSegmentation::FilterNormals(const GroundMonitor& monitor, Gro
 absl::Status GroundSegmentation::GrowGround(const GroundMonitor& monitor, GroundResult& result) {
   GroundPhase& phase = result.phases.emplace_back(GroundPhase{"region_grow"});
   PhaseTimer timer(phase);
-  absl::StatusOr<SeedSearch> seeds =
-      FindSeeds(result.selection.inliers, tiles_, *cache_, survey_->record().tile_size());
-  if (!seeds.ok()) return seeds.status();
-  result.seeds = *std::move(seeds);
+  const CandidateCache::Traffic traffic = cache_->traffic();
   for (const RemovedVirtualPoint& unseeded : result.seeds.unseeded) {
     result.warnings.push_back(absl::StrCat("no seed for scan ", unseeded.point.scan, " '",
                                            unseeded.point.scan_name, "': ", unseeded.reason));
@@ -295,6 +429,7 @@ absl::Status GroundSegmentation::GrowGround(const GroundMonitor& monitor, Ground
   if (!members.ok()) return members.status();
   phase.points_in = kept;
   phase.points_out = *members;
+  phase.cache = cache_->traffic() - traffic;
   result.ground_candidates = *members;
   WarnUnreached(kept, result);
   return absl::OkStatus();
@@ -400,6 +535,12 @@ absl::Status GroundSegmentation::Classify(const GroundMonitor& monitor,
                                           ClassifiedBlockVisitor visit) {
   if (volume_ == nullptr) return absl::FailedPreconditionError("Classify before Run");
   const v1::SurveyRecord& record = survey_->record();
+  std::vector<std::array<double, 3>> origins;
+  for (uint32_t i = 0; i < static_cast<uint32_t>(record.scan_count()); ++i) {
+    absl::StatusOr<v1::ScanRecord> scan = survey_->Scan(i);
+    if (!scan.ok()) return scan.status();
+    origins.push_back({scan->origin().x(), scan->origin().y(), scan->origin().z()});
+  }
   // Tiles on `threads` threads; the visitor is called by one thread at a time.
   absl::Mutex visit_mu;
   std::atomic<int> done{0};
@@ -411,56 +552,35 @@ absl::Status GroundSegmentation::Classify(const GroundMonitor& monitor,
     if (absl::Status s = CheckStop(monitor); !s.ok()) return s;
     const TileCoord coord = order[t];
     std::vector<PointVerdict> verdict;
-    struct Voxel {
-      PointVerdict verdict;
-      float z;         // centroid
-      bool wall_foot;  // a ground voxel where a steep surface rises beside or above it
-    };
-    absl::flat_hash_map<uint64_t, Voxel> voxels;
+    TileClasses classes;
     std::optional<CandidateLayout> layout;
-    if (const GroundTileState* state = tiles_.Find(coord); state != nullptr) {
-      absl::StatusOr<std::shared_ptr<const CandidateTile>> tile = cache_->Get(coord);
-      if (!tile.ok()) return tile.status();
-      const CandidateTile& points = **tile;
-      layout = points.layout;
-      voxels.reserve(points.size());
-      // The lowest steep voxel of each voxel column.
-      absl::flat_hash_map<uint64_t, int64_t> steep_floor;
-      for (uint32_t i = 0; i < points.size(); ++i) {
-        const PointVerdict v = state->member.Test(i) ? PointVerdict::kGround
-                               : state->keep.Test(i) ? PointVerdict::kNotReached
-                                                     : PointVerdict::kSteepNormal;
-        voxels[points.voxel[i]] = Voxel{v, points.z[i], false};
-        if (v == PointVerdict::kSteepNormal) {
-          const VoxelIndex k = CandidateLayout::Unpack(points.voxel[i]);
-          auto [it, inserted] = steep_floor.try_emplace(CandidateLayout::Column(k.x, k.y), k.z);
-          if (!inserted) it->second = std::min(it->second, k.z);
-        }
-      }
-      // Where a wall or an object stands on the floor, the ground voxels at its foot also hold
-      // its lowest millimetres, which lie above the floor's centroid rather than around it.
-      const int64_t reach = std::max<int64_t>(1, std::lround(kWallFootReach / layout->voxel_size));
-      for (auto& [key, voxel] : voxels) {
-        if (voxel.verdict != PointVerdict::kGround) continue;
-        const VoxelIndex k = CandidateLayout::Unpack(key);
-        for (int64_t dy = -1; dy <= 1 && !voxel.wall_foot; ++dy) {
-          for (int64_t dx = -1; dx <= 1 && !voxel.wall_foot; ++dx) {
-            auto it = steep_floor.find(CandidateLayout::Column(k.x + dx, k.y + dy));
-            voxel.wall_foot =
-                it != steep_floor.end() && it->second >= k.z && it->second <= k.z + reach;
-          }
-        }
-      }
+    if (tiles_.Find(coord) != nullptr) {
+      absl::StatusOr<TileWindow> window = TileWindow::Load(*cache_, coord);
+      if (!window.ok()) return window.status();
+      layout = window->center().layout;
+      classes = ClassifyVoxels(*window, tiles_, options_);
     }
     const TileCones cones(*volume_, coord, record.tile_size());
     absl::Status s = survey_->ReadTile(coord, [&](uint32_t scan, const PointBlock& block) {
       verdict.assign(block.size(), PointVerdict::kOutsideVolume);
-      for (size_t i = 0; i < block.size() && !voxels.empty(); ++i) {
-        if (!cones.Contains(block.x[i], block.y[i], block.z[i])) continue;
-        auto it = voxels.find(layout->VoxelOf(block.x[i], block.y[i], block.z[i]));
-        if (it == voxels.end()) continue;
+      for (size_t i = 0; i < block.size() && !classes.voxels.empty(); ++i) {
+        const double x = block.x[i], y = block.y[i], z = block.z[i];
+        if (!cones.Contains(x, y, z)) continue;
+        auto it = classes.voxels.find(layout->VoxelOf(x, y, z));
+        if (it == classes.voxels.end()) continue;
         verdict[i] = it->second.verdict;
-        if (it->second.wall_foot && block.z[i] > it->second.z + options_.wall_foot_tolerance) {
+        if (it->second.foot == VoxelClass::kNoFoot) continue;
+        const FootFloor& f = classes.feet[it->second.foot];
+        const double above = z - (f.z + f.gx * (x - layout->origin_x() - f.cx) +
+                                  f.gy * (y - layout->origin_y() - f.cy));
+        // The range noise along the ray, projected on z: how far the floor's points scatter
+        // about it here, with the fitted plane's own error.
+        const std::array<double, 3>& o = origins[scan];
+        const double range =
+            std::sqrt((x - o[0]) * (x - o[0]) + (y - o[1]) * (y - o[1]) + (z - o[2]) * (z - o[2]));
+        const double sigma_z = (options_.range_noise + options_.range_noise_per_m * range) *
+                               std::abs(z - o[2]) / std::max(range, 1e-6);
+        if (above > options_.wall_foot_sigmas * std::hypot(options_.wall_foot_tolerance, sigma_z)) {
           verdict[i] = PointVerdict::kWallFoot;
         }
       }

@@ -26,6 +26,9 @@ struct GroundPhase {
   uint64_t points_in = 0;
   uint64_t points_out = 0;
   double seconds = 0;
+  // The candidate cache's scratch traffic in the phases that read tiles back (normal filter,
+  // region grow): what a cache smaller than the survey costs.
+  CandidateCache::Traffic cache{};
 };
 
 struct GroundMonitor {

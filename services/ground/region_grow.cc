@@ -1,14 +1,18 @@
 #include "services/ground/region_grow.h"
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <limits>
 #include <map>
 #include <set>
 #include <thread>
+#include <tuple>
+#include <utility>
 
 #include "absl/strings/str_cat.h"
 #include "absl/synchronization/mutex.h"
+#include "services/ground/tile_bits.h"
 #include "services/ground/tile_window.h"
 
 namespace scanforge {
@@ -19,6 +23,8 @@ constexpr double kDegToRad = M_PI / 180;
 // The work list of the parallel grow: per tile, the members claimed but not yet expanded.
 class GrowQueue {
  public:
+  explicit GrowQueue(const CandidateCache& cache) : cache_(cache) {}
+
   void Push(TileCoord tile, std::vector<uint32_t> points) {
     if (points.empty()) return;
     absl::MutexLock lock(&mu_);
@@ -34,11 +40,39 @@ class GrowQueue {
         +[](GrowQueue* q) { return !q->ready_.empty() || q->running_.empty() || q->failed_; },
         this));
     if (ready_.empty() || failed_) return false;
-    tile = *ready_.begin();
-    ready_.erase(ready_.begin());
+    // A tile in memory first, and of those (or, when none is, of all) the one with the most
+    // work: the region is membership by connection, the same in any order, so with a cache
+    // smaller than the survey the grow runs through the cached tiles until nothing is left to
+    // claim there and reads a tile back for as much work as there is, rather than sweeping the
+    // tiles in coordinate order and evicting each before its next turn.
+    auto best = ready_.end();
+    bool best_resident = false;
+    size_t best_work = 0;
+    for (auto it = ready_.begin(); it != ready_.end(); ++it) {
+      const bool resident = cache_.Resident(*it);
+      const size_t work = frontier_.find(*it)->second.size();
+      if (best == ready_.end() || resident > best_resident ||
+          (resident == best_resident && work > best_work)) {
+        best = it;
+        best_resident = resident;
+        best_work = work;
+      }
+    }
+    tile = *best;
+    ready_.erase(best);
     running_.insert(tile);
     points = std::move(frontier_[tile]);
     frontier_.erase(tile);
+    return true;
+  }
+
+  // Work pushed to a running tile since it was taken: false when there is none.
+  bool More(TileCoord tile, std::vector<uint32_t>& points) {
+    absl::MutexLock lock(&mu_);
+    auto it = frontier_.find(tile);
+    if (it == frontier_.end() || failed_) return false;
+    points = std::move(it->second);
+    frontier_.erase(it);
     return true;
   }
 
@@ -54,6 +88,7 @@ class GrowQueue {
   }
 
  private:
+  const CandidateCache& cache_;
   absl::Mutex mu_;
   std::map<TileCoord, std::vector<uint32_t>> frontier_ ABSL_GUARDED_BY(mu_);
   std::set<TileCoord> ready_ ABSL_GUARDED_BY(mu_);
@@ -65,57 +100,110 @@ TileCoord Neighbour(TileCoord center, int slot) {
   return TileCoord{center.tx + slot % 3 - 1, center.ty + slot / 3 - 1};
 }
 
+// Per tile, the index cells known to hold no kept candidate left to claim: for good, since
+// claims only ever close cells.
+class ClosedCells {
+ public:
+  // The tile's flags, one per index cell, made on first use.
+  TileBits* Of(TileCoord tile, size_t cells) {
+    absl::MutexLock lock(&mu_);
+    auto [it, inserted] = bits_.try_emplace(tile);
+    if (inserted) it->second = TileBits(cells);
+    return &it->second;
+  }
+
+ private:
+  absl::Mutex mu_;
+  std::map<TileCoord, TileBits> bits_ ABSL_GUARDED_BY(mu_);
+};
+
+// The index of cell c of `t` (a whole tile or a halo) in its whole tile's grid.
+size_t WholeCell(const CandidateTile& t, size_t c) {
+  const size_t row = t.cell_y0 + c / t.cells_x, column = t.cell_x0 + c % t.cells_x;
+  return row * t.layout.cells() + column;
+}
+
 }  // namespace
 
-absl::StatusOr<SeedSearch> FindSeeds(const std::vector<VirtualPoint>& inliers,
-                                     const GroundTiles& tiles, CandidateCache& cache,
-                                     double tile_size) {
-  SeedSearch search;
-  for (const VirtualPoint& g : inliers) {
+SeedFinder::SeedFinder(const std::vector<VirtualPoint>& inliers, double tile_size)
+    : inliers_(inliers),
+      radius_(inliers.size()),
+      found_(inliers.size()),
+      best_dz_(inliers.size(), std::numeric_limits<double>::infinity()) {
+  for (size_t s = 0; s < inliers.size(); ++s) {
+    const VirtualPoint& g = inliers[s];
     const double half_angle = (90.0 + g.band_low_deg) * kDegToRad;
     const double radius = std::abs(g.point.z() - g.station_z) * std::tan(half_angle);
+    radius_[s] = radius;
+    found_[s].virtual_point = g;
+    found_[s].search_radius = radius;
     const TileCoord low = TileOf(g.point.x() - radius, g.point.y() - radius, tile_size);
     const TileCoord high = TileOf(g.point.x() + radius, g.point.y() + radius, tile_size);
-    GroundSeed best;
-    best.virtual_point = g;
-    best.search_radius = radius;
-    double best_dz = std::numeric_limits<double>::infinity();
     for (int32_t ty = low.ty; ty <= high.ty; ++ty) {
-      for (int32_t tx = low.tx; tx <= high.tx; ++tx) {
-        const GroundTileState* state = tiles.Find(TileCoord{tx, ty});
-        if (state == nullptr) continue;
-        absl::StatusOr<std::shared_ptr<const CandidateTile>> tile = cache.Get(state->coord);
-        if (!tile.ok()) return tile.status();
-        const CandidateTile& t = **tile;
-        for (uint32_t i = 0; i < t.size(); ++i) {
-          if (!state->keep.Test(i)) continue;
-          const double dx = t.WorldX(i) - g.point.x(), dy = t.WorldY(i) - g.point.y();
-          if (dx * dx + dy * dy >= radius * radius) continue;
-          const double dz = std::abs(t.z[i] - g.point.z());
-          if (dz <= 0.5 * g.peak_span) best.band.emplace_back(state->coord, i);
-          if (dz < best_dz) {
-            best_dz = dz;
-            best.tile = state->coord;
-            best.index = i;
-            best.point = Eigen::Vector3d(t.WorldX(i), t.WorldY(i), t.z[i]);
-          }
-        }
+      for (int32_t tx = low.tx; tx <= high.tx; ++tx) reaching_[TileCoord{tx, ty}].push_back(s);
+    }
+  }
+}
+
+void SeedFinder::Add(const GroundTileState& state, const CandidateTile& tile) {
+  auto it = reaching_.find(state.coord);
+  if (it == reaching_.end()) return;
+  for (size_t s : it->second) {
+    const VirtualPoint& g = inliers_[s];
+    const double radius = radius_[s];
+    double best_dz = std::numeric_limits<double>::infinity();
+    uint32_t best = 0;
+    std::vector<std::pair<TileCoord, uint32_t>> band;
+    for (uint32_t i = 0; i < tile.size(); ++i) {
+      if (!state.keep.Test(i)) continue;
+      const double dx = tile.WorldX(i) - g.point.x(), dy = tile.WorldY(i) - g.point.y();
+      if (dx * dx + dy * dy >= radius * radius) continue;
+      const double dz = std::abs(tile.z[i] - g.point.z());
+      if (dz <= 0.5 * g.peak_span) band.emplace_back(state.coord, i);
+      if (dz < best_dz) {
+        best_dz = dz;
+        best = i;
       }
     }
-    if (std::isinf(best_dz)) {
-      search.unseeded.push_back(
-          {g, absl::StrCat("no floor candidate within ", absl::SixDigits(radius),
-                           " m of the station (other scans do not see its blind spot)")});
-    } else {
-      search.seeds.push_back(best);
+    if (std::isinf(best_dz)) continue;
+    absl::MutexLock lock(&mu_);
+    GroundSeed& seed = found_[s];
+    seed.band.insert(seed.band.end(), band.begin(), band.end());
+    // Ties go to the first tile in row order, whichever tile came first.
+    if (best_dz < best_dz_[s] ||
+        (best_dz == best_dz_[s] &&
+         std::pair(state.coord.ty, state.coord.tx) < std::pair(seed.tile.ty, seed.tile.tx))) {
+      best_dz_[s] = best_dz;
+      seed.tile = state.coord;
+      seed.index = best;
+      seed.point = Eigen::Vector3d(tile.WorldX(best), tile.WorldY(best), tile.z[best]);
     }
+  }
+}
+
+SeedSearch SeedFinder::Result() && {
+  absl::MutexLock lock(&mu_);
+  SeedSearch search;
+  for (size_t s = 0; s < inliers_.size(); ++s) {
+    if (std::isinf(best_dz_[s])) {
+      search.unseeded.push_back(
+          {inliers_[s], absl::StrCat("no floor candidate within ", absl::SixDigits(radius_[s]),
+                                     " m of the station (other scans do not see its blind spot)")});
+      continue;
+    }
+    std::vector<std::pair<TileCoord, uint32_t>>& band = found_[s].band;
+    std::sort(band.begin(), band.end(), [](const auto& a, const auto& b) {
+      return std::tuple(a.first.ty, a.first.tx, a.second) <
+             std::tuple(b.first.ty, b.first.tx, b.second);
+    });
+    search.seeds.push_back(std::move(found_[s]));
   }
   return search;
 }
 
 absl::StatusOr<uint64_t> GrowRegion(const std::vector<GroundSeed>& seeds, GroundTiles& tiles,
                                     CandidateCache& cache, const RegionGrowOptions& options) {
-  GrowQueue queue;
+  GrowQueue queue(cache);
   std::atomic<uint64_t> members{0};
   auto plant = [&](TileCoord tile, uint32_t index) {
     GroundTileState* state = tiles.Find(tile);
@@ -131,6 +219,32 @@ absl::StatusOr<uint64_t> GrowRegion(const std::vector<GroundSeed>& seeds, Ground
   const float max_slope = static_cast<float>(options.max_slope);
   absl::Mutex error_mu;
   absl::Status error;
+  ClosedCells closed;
+  // Whether a member at world (x, y) may still claim a point: some index cell its disc meets
+  // is not known to be closed.
+  auto may_claim = [&](double x, double y, const CandidateLayout& layout) {
+    const double r = options.radius;
+    const TileCoord low = TileOf(x - r, y - r, layout.tile_size);
+    const TileCoord high = TileOf(x + r, y + r, layout.tile_size);
+    const int cells = layout.cells();
+    for (int32_t ty = low.ty; ty <= high.ty; ++ty) {
+      for (int32_t tx = low.tx; tx <= high.tx; ++tx) {
+        if (tiles.Find(TileCoord{tx, ty}) == nullptr) continue;
+        const TileBits* bits = closed.Of(TileCoord{tx, ty}, static_cast<size_t>(cells) * cells);
+        auto cell = [&](double v, int32_t t) {
+          return std::clamp(
+              static_cast<int>(std::floor((v - t * layout.tile_size) / layout.cell_size)), 0,
+              cells - 1);
+        };
+        for (int cy = cell(y - r, ty); cy <= cell(y + r, ty); ++cy) {
+          for (int cx = cell(x - r, tx); cx <= cell(x + r, tx); ++cx) {
+            if (!bits->Test(static_cast<size_t>(cy) * cells + cx)) return true;
+          }
+        }
+      }
+    }
+    return false;
+  };
 
   auto work = [&] {
     TileCoord coord;
@@ -148,8 +262,16 @@ absl::StatusOr<uint64_t> GrowRegion(const std::vector<GroundSeed>& seeds, Ground
       }
       std::array<GroundTileState*, 9> states;
       for (int slot = 0; slot < 9; ++slot) states[slot] = tiles.Find(Neighbour(coord, slot));
-      std::array<std::vector<uint32_t>, 9> outgoing;
       const CandidateTile& tile = window->center();
+      const size_t whole_cells = static_cast<size_t>(tile.layout.cells()) * tile.layout.cells();
+      std::array<TileBits*, 9> closed_cells{};
+      for (int slot = 0; slot < 9; ++slot) {
+        if (window->tile(slot) != nullptr) {
+          closed_cells[slot] = closed.Of(Neighbour(coord, slot), whole_cells);
+        }
+      }
+      // Claimed points of the neighbours' halos, by their index in the halo.
+      std::array<std::vector<uint32_t>, 9> outgoing;
       uint64_t added = 0;
       // Per index cell of the window, how many kept candidates this thread has not seen claimed
       // yet: an upper bound on the cell's open points (other threads only lower it), so a cell
@@ -161,6 +283,7 @@ absl::StatusOr<uint64_t> GrowRegion(const std::vector<GroundSeed>& seeds, Ground
         if (t == nullptr) continue;
         open[slot].assign(t->cell_start.size() - 1, 0);
         for (size_t c = 0; c + 1 < t->cell_start.size(); ++c) {
+          if (closed_cells[slot]->Test(WholeCell(*t, c))) continue;
           uint32_t n = 0;
           for (uint32_t i = t->cell_start[c]; i < t->cell_start[c + 1]; ++i) {
             n += states[slot]->keep.Test(t->Source(i)) && !states[slot]->member.Test(t->Source(i));
@@ -169,7 +292,30 @@ absl::StatusOr<uint64_t> GrowRegion(const std::vector<GroundSeed>& seeds, Ground
         }
       }
       const float r2 = static_cast<float>(options.radius * options.radius);
-      while (!stack.empty()) {
+      // Hands the claimed border points to their tiles and takes the work handed to this tile
+      // meanwhile, which is done on the window already loaded: false when there is none. A
+      // point whose disc meets only closed cells would claim nothing where it is sent: it is
+      // not sent, and its tile is not read back for it (the last visits of a grow with a cache
+      // smaller than the survey were mostly such points).
+      auto more = [&] {
+        for (int slot = 0; slot < 9; ++slot) {
+          for (size_t c = 0; c < open[slot].size(); ++c) {
+            if (open[slot][c] == 0) closed_cells[slot]->Set(WholeCell(*window->tile(slot), c));
+          }
+        }
+        for (int slot = 0; slot < 9; ++slot) {
+          if (outgoing[slot].empty()) continue;
+          const CandidateTile& t = *window->tile(slot);
+          std::vector<uint32_t> sent;
+          for (uint32_t i : outgoing[slot]) {
+            if (may_claim(t.WorldX(i), t.WorldY(i), t.layout)) sent.push_back(t.Source(i));
+          }
+          queue.Push(Neighbour(coord, slot), std::move(sent));
+          outgoing[slot].clear();
+        }
+        return queue.More(coord, stack);
+      };
+      while (!stack.empty() || more()) {
         const uint32_t k = stack.back();
         stack.pop_back();
         const float kz = tile.z[k];
@@ -193,14 +339,11 @@ absl::StatusOr<uint64_t> GrowRegion(const std::vector<GroundSeed>& seeds, Ground
                   if (slot == TileWindow::kCenter) {
                     stack.push_back(index);
                   } else {
-                    outgoing[slot].push_back(index);
+                    outgoing[slot].push_back(i);
                   }
                 }
               }
             });
-      }
-      for (int slot = 0; slot < 9; ++slot) {
-        queue.Push(Neighbour(coord, slot), std::move(outgoing[slot]));
       }
       const uint64_t total = members.fetch_add(added) + added;
       if (options.progress) options.progress(total);

@@ -3,10 +3,12 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "absl/synchronization/mutex.h"
 #include "services/ground/candidate_cache.h"
 #include "services/ground/ground_tiles.h"
 #include "services/ground/virtual_point_filter.h"
@@ -34,10 +36,27 @@ struct SeedSearch {
 
 // Maps each inlier virtual point to the kept candidate nearest in z within Δ_xy =
 // |g_z - z_station| tan(half-angle of the blind cone) horizontally (3.9), and collects the
-// band of candidates beside it (GroundSeed::band).
-absl::StatusOr<SeedSearch> FindSeeds(const std::vector<VirtualPoint>& inliers,
-                                     const GroundTiles& tiles, CandidateCache& cache,
-                                     double tile_size);
+// band of candidates beside it (GroundSeed::band). Fed tile by tile by a pass that holds the
+// tiles anyway (the normal filter's), so that with a cache smaller than the survey the seeds
+// cost no pass of reads of their own. The result does not depend on the order of the tiles.
+class SeedFinder {
+ public:
+  SeedFinder(const std::vector<VirtualPoint>& inliers, double tile_size);
+
+  // Searches a tile, its `keep` bits final, for the virtual points whose Δ_xy reaches into it.
+  // Each tile once; thread-safe.
+  void Add(const GroundTileState& state, const CandidateTile& tile);
+
+  SeedSearch Result() &&;
+
+ private:
+  std::vector<VirtualPoint> inliers_;
+  std::vector<double> radius_;                         // Δ_xy of each
+  std::map<TileCoord, std::vector<size_t>> reaching_;  // per tile, the virtual points
+  absl::Mutex mu_;
+  std::vector<GroundSeed> found_ ABSL_GUARDED_BY(mu_);
+  std::vector<double> best_dz_ ABSL_GUARDED_BY(mu_);
+};
 
 struct RegionGrowOptions {
   double radius = 0.05;     // τ

@@ -1,15 +1,23 @@
 // Phases 3-5 of the ground segmentation on hand-built geometry: the cone volume (3.6, 3.7), the
-// voxel down-sampling, the normal filter (3.8) and the region grow (3.9, 3.10) across tiles.
+// voxel down-sampling, the normal filter (3.8) and the region grow (3.9, 3.10) across tiles; and
+// the classification of the survey points at a wall's foot.
+#include <atomic>
 #include <cmath>
+#include <map>
 #include <random>
+#include <thread>
 
+#include "common/survey/survey_reader.h"
+#include "common/survey/survey_writer.h"
 #include "gtest/gtest.h"
 #include "services/ground/candidate_cache.h"
 #include "services/ground/cone_volume.h"
+#include "services/ground/ground_segmentation.h"
 #include "services/ground/normal_filter.h"
 #include "services/ground/region_grow.h"
 #include "services/ground/tile_window.h"
 #include "tests/testing/temp_dir.h"
+#include "tests/testing/test_store.h"
 
 namespace scanforge {
 namespace {
@@ -21,6 +29,19 @@ VirtualPoint At(double x, double y, double z, double span = 0.01) {
   g.station_z = z + 1.7;
   g.band_low_deg = -55;
   return g;
+}
+
+// The seeds of `inliers` over every tile of `tiles`, read from `cache`.
+absl::StatusOr<SeedSearch> FindSeeds(const std::vector<VirtualPoint>& inliers,
+                                     const GroundTiles& tiles, CandidateCache& cache,
+                                     double tile_size) {
+  SeedFinder finder(inliers, tile_size);
+  for (const auto& state : tiles.all()) {
+    absl::StatusOr<std::shared_ptr<const CandidateTile>> tile = cache.Get(state->coord);
+    if (!tile.ok()) return tile.status();
+    finder.Add(*state, **tile);
+  }
+  return std::move(finder).Result();
 }
 
 TEST(ConeVolumeTest, IntersectionOfDoubleCones) {
@@ -208,8 +229,226 @@ TEST(CandidateCacheTest, EvictsToDiskAndReadsBack) {
     EXPECT_EQ((*tile)->layout.tile.tx, tx);
     EXPECT_EQ((*tile)->size(), 400u * 400u);
   }
-  EXPECT_GT(cache->loads(), 0);
+  EXPECT_GT(cache->traffic().loads, 0);
   EXPECT_EQ(*cache->Get({9, 9}), nullptr);
+}
+
+TEST(CandidateCacheTest, ThreadsReadingAndEvictingAtOnceGetTheTilesIntact) {
+  TempDir dir;
+  // Room for about one tile of four: the threads read back and write out at the same time.
+  auto cache = *CandidateCache::Create(dir.path() + "/scratch", 6 << 20, 2);
+  std::vector<float> first_z;
+  for (int tx = 0; tx < 4; ++tx) {
+    CandidateTile tile = Floor({tx, 0}, Level, tx % 2 == 1);
+    first_z.push_back(tile.z[tile.size() / 2]);
+    ASSERT_TRUE(cache->Put(std::move(tile)).ok());
+  }
+  EXPECT_FALSE(cache->Put(Floor({0, 0}, Level, false)).ok());
+  std::atomic<int> bad{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t] {
+      for (int round = 0; round < 12; ++round) {
+        const int tx = (t + round) % 4;
+        absl::StatusOr<TileWindow> window = TileWindow::Load(*cache, {tx, 0});
+        if (!window.ok() || window->center().size() != 400u * 400u ||
+            window->center().z[window->center().size() / 2] != first_z[tx] ||
+            (tx > 0) != (window->tile(3) != nullptr)) {
+          ++bad;
+        }
+      }
+    });
+  }
+  for (std::thread& thread : threads) thread.join();
+  EXPECT_EQ(bad, 0);
+  EXPECT_GT(cache->traffic().loads, 0);
+  EXPECT_GT(cache->traffic().stores, 0);
+}
+
+// Level floor in strips 10 cm wide along y = 10 m and along x = 10 and 20 m over tiles (0..2,
+// 0..1), so that the region crosses every tile border; corrugated for x < 3 on the first strip
+// (dropped by the normals) and 1 cm higher for x > 27 (a step the grow cannot climb).
+std::vector<CandidateTile> Strips() {
+  std::map<TileCoord, VoxelDownsampler> tiles;
+  auto add = [&](double x, double y) {
+    const TileCoord coord = TileOf(x, y, 10);
+    auto it = tiles.try_emplace(coord, CandidateLayout{coord, 10, 0.005, 0.025}).first;
+    const double z = x < 3 ? Corrugated(x, y) : x > 27 ? 0.01 : 0;
+    it->second.Add(x, y, z);
+  };
+  for (double u = 0.0025; u < 30; u += 0.005) {
+    for (double v = 9.9525; v < 10.05; v += 0.005) add(u, v);
+  }
+  for (double x0 : {10.0, 20.0}) {
+    for (double v = 0.0025; v < 20; v += 0.005) {
+      if (v < 9.95 || v > 10.05) {
+        for (double u = x0 - 0.0475; u < x0 + 0.05; u += 0.005) add(u, v);
+      }
+    }
+  }
+  std::vector<CandidateTile> out;
+  for (auto& [coord, downsampler] : tiles) out.push_back(std::move(downsampler).Build());
+  return out;
+}
+
+struct StripsOutcome {
+  std::map<TileCoord, std::vector<bool>> keep, member;
+  CandidateCache::Traffic normals, grow;  // the cache's traffic in each pass
+};
+
+// Phases 4 and 5 over Strips() through a cache of `capacity` bytes.
+StripsOutcome SegmentStrips(int64_t capacity) {
+  TempDir dir;
+  auto cache = *CandidateCache::Create(dir.path() + "/scratch", capacity, 2);
+  GroundTiles tiles;
+  for (CandidateTile& tile : Strips()) {
+    tiles.Add(tile.layout.tile, tile.size());
+    EXPECT_TRUE(cache->Put(std::move(tile)).ok());
+  }
+  StripsOutcome outcome;
+  const CandidateCache::Traffic start = cache->traffic();
+  NormalFilterOptions normals;
+  normals.max_angle_rad = std::atan(5 * 0.02);
+  // As GroundSegmentation does: the seeds are searched tile by tile in the normal pass.
+  SeedFinder finder({At(15, 10, 0)}, 10);
+  for (const auto& state : tiles.all()) {
+    absl::StatusOr<TileWindow> window = TileWindow::Load(*cache, state->coord);
+    EXPECT_TRUE(window.ok()) << window.status();
+    if (!window.ok()) continue;
+    FilterNormals(*window, normals, state->keep);
+    finder.Add(*state, window->center());
+  }
+  const CandidateCache::Traffic filtered = cache->traffic();
+  outcome.normals = filtered - start;
+  const SeedSearch seeds = std::move(finder).Result();
+  EXPECT_EQ(seeds.seeds.size(), 1u);
+  RegionGrowOptions grow;
+  grow.threads = 2;
+  absl::StatusOr<uint64_t> members = GrowRegion(seeds.seeds, tiles, *cache, grow);
+  EXPECT_TRUE(members.ok()) << members.status();
+  outcome.grow = cache->traffic() - filtered;
+  for (const auto& state : tiles.all()) {
+    for (size_t i = 0; i < state->keep.size(); ++i) {
+      outcome.keep[state->coord].push_back(state->keep.Test(i));
+      outcome.member[state->coord].push_back(state->member.Test(i));
+    }
+  }
+  return outcome;
+}
+
+TEST(CandidateCacheTest, ACacheSmallerThanTheTilesGivesTheSameNormalsAndRegion) {
+  int64_t whole = 0, halos = 0;
+  size_t tile_count = 0;
+  for (const CandidateTile& tile : Strips()) {
+    whole = std::max<int64_t>(whole, tile.bytes());
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (dx != 0 || dy != 0) halos += tile.Halo(dx, dy, 2).bytes();
+      }
+    }
+    ++tile_count;
+  }
+  ASSERT_EQ(tile_count, 6u);
+  const StripsOutcome all = SegmentStrips(int64_t{1} << 30);
+  EXPECT_EQ(all.normals.loads + all.grow.loads, 0);
+  // Room for the halos and two whole tiles of the six.
+  const StripsOutcome some = SegmentStrips(halos + 2 * whole);
+  EXPECT_EQ(some.keep, all.keep);
+  EXPECT_EQ(some.member, all.member);
+  // A pass over the tiles reads each whole tile back at most once, and no halo.
+  EXPECT_GT(some.normals.loads, 0);
+  EXPECT_LE(some.normals.loads, 6);
+  EXPECT_GT(some.grow.loads, 0);
+  // Less than a tile: everything goes through the scratch files, halos included.
+  const StripsOutcome none = SegmentStrips(whole / 2);
+  EXPECT_EQ(none.keep, all.keep);
+  EXPECT_EQ(none.member, all.member);
+  EXPECT_GT(none.normals.loads, 6);
+  // The region: not the corrugation, nor the floor beyond it or beyond the step.
+  size_t kept = 0, members = 0;
+  for (const auto& [coord, bits] : all.member) {
+    members += std::count(bits.begin(), bits.end(), true);
+    kept += std::count(all.keep.at(coord).begin(), all.keep.at(coord).end(), true);
+  }
+  EXPECT_GT(members, 0u);
+  EXPECT_LT(members, kept);
+}
+
+// Classification at a wall's foot: level floor seen from one station 1.5 m away from a wall.
+// The wall stands in the middle of a voxel column and the floor 0.5 mm into a voxel layer, so
+// the wall's lowest millimetres share their voxels with the floor in front of it.
+TEST(ClassifyTest, WallFootAboveTheFloorIsNotGroundFloorBesideItIs) {
+  TestStore store;
+  constexpr double kFloorZ = 0.0005, kWallX = 5.0025;
+  SurveyWriter writer(store.store.get(), Fence{}, "wall", "g", SurveyWriterOptions());
+  ScanInfo info;
+  info.name = "station";
+  info.origin = Eigen::Vector3d(3.5, 5, 1.5);
+  ASSERT_TRUE(writer.BeginScan(info, "built").ok());
+  PointBlock block;
+  auto add = [&](double x, double y, double z) {
+    block.x.push_back(x);
+    block.y.push_back(y);
+    block.z.push_back(z);
+  };
+  // Floor on the 5 mm grid of voxel centres, and every 1 mm within 2 cm of the wall: ten points
+  // in each voxel the wall stands in.
+  for (int i = 0; i < 596; ++i) {
+    for (int j = 0; j < 600; ++j) add(2.0025 + 0.005 * i, 3.5025 + 0.005 * j, kFloorZ);
+  }
+  for (int i = 0; i < 19; ++i) {
+    for (int j = 0; j < 1000; ++j) add(4.9835 + 0.001 * i, 4.5005 + 0.001 * j, kFloorZ);
+  }
+  const size_t floor_points = block.size();
+  // The wall from 1 mm above the floor up, every 2 mm.
+  for (int j = 0; j < 500; ++j) {
+    for (int k = 0; k < 100; ++k) add(kWallX, 4.5015 + 0.002 * j, kFloorZ + 0.001 + 0.002 * k);
+  }
+  ASSERT_TRUE(writer.Add(block).ok());
+  ASSERT_TRUE(writer.EndScan().ok());
+  absl::StatusOr<v1::SurveyRecord> record = writer.Finish("wall", 0);
+  ASSERT_TRUE(record.ok()) << record.status();
+  const StoreWrite commit = SurveyWriter::Commit(*record);
+  ASSERT_TRUE(store.store->Write(Fence{}, {&commit, 1}).ok());
+
+  absl::StatusOr<SurveyReader> survey = SurveyReader::Open(store.store.get(), "wall");
+  ASSERT_TRUE(survey.ok()) << survey.status();
+  GroundOptions options;
+  // The floor runs under the station: a fixed band, as there is no blind cone to find.
+  options.virtual_points.auto_band = false;
+  absl::StatusOr<std::unique_ptr<GroundSegmentation>> segmentation =
+      GroundSegmentation::Create(&*survey, options, store.dir.path() + "/scratch");
+  ASSERT_TRUE(segmentation.ok()) << segmentation.status();
+  absl::StatusOr<GroundResult> result =
+      (*segmentation)->Run(GroundMonitor(), store.dir.path() + "/grid");
+  ASSERT_TRUE(result.ok()) << result.status();
+  // Wall points by their height above the floor (mm) and what became of them.
+  std::map<long, std::map<PointVerdict, int>> wall;
+  size_t floor_ground = 0;
+  absl::Status classified = (*segmentation)
+                                ->Classify(GroundMonitor(), [&](uint32_t, const PointBlock& b,
+                                                                absl::Span<const PointVerdict> v) {
+                                  for (size_t i = 0; i < b.size(); ++i) {
+                                    if (b.x[i] < kWallX - 1e-6) {
+                                      floor_ground += v[i] == PointVerdict::kGround;
+                                    } else {
+                                      ++wall[std::lround((b.z[i] - kFloorZ) * 1e3)][v[i]];
+                                    }
+                                  }
+                                  return absl::OkStatus();
+                                });
+  ASSERT_TRUE(classified.ok()) << classified;
+  // All the floor is ground, in the wall's voxels too.
+  EXPECT_EQ(floor_ground, floor_points);
+  // 3 mm up the wall is beyond the floor's noise along a 45° ray (σ_z 0.7 mm): in a ground
+  // voxel, but not ground. 1 mm up is within it, and taken for floor.
+  EXPECT_EQ(wall[3][PointVerdict::kWallFoot], 500);
+  EXPECT_EQ(wall[1][PointVerdict::kGround], 500);
+  for (const auto& [mm, verdicts] : wall) {
+    if (mm >= 3) {
+      EXPECT_EQ(verdicts.count(PointVerdict::kGround), 0u) << mm << " mm";
+    }
+  }
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The ground segmentation end to end on a simulated warehouse with ground truth: point-wise
 // precision, recall and F1 against the simulator's labels, and the height grid against the
-// true floor (issue: precision >= 0.999, recall >= 0.998, F1 >= 0.999, grid within 3 mm).
+// true floor (issue: precision >= 0.999, recall >= 0.998, F1 >= 0.999 on the labels as they are
+// and on the tolerant ones, grid within 3 mm).
 #include "bench/ground/ground_quality.h"
 
 #include <algorithm>
@@ -71,7 +72,9 @@ TEST(GroundQualityTest, SimulatedWarehouse) {
     }
     cv::imwrite(dump, image);
   }
-  EXPECT_GE(strict.precision(), 0.997);
+  EXPECT_GE(strict.precision(), 0.999);
+  EXPECT_GE(strict.recall(), 0.998);
+  EXPECT_GE(strict.f1(), 0.999);
   EXPECT_GE(c.precision(), 0.999);
   EXPECT_GE(c.recall(), 0.998);
   EXPECT_GE(c.f1(), 0.999);

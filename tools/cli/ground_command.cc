@@ -26,6 +26,9 @@ ABSL_FLAG(double, voxel_size, 0.005, "Down-sampling voxel (m).");
 ABSL_FLAG(double, normal_radius, 0.05, "Radius of the normal plane fits (m).");
 ABSL_FLAG(double, nu, 5, "theta_max = atan(nu * I_max) for the normal filter.");
 ABSL_FLAG(double, grow_radius, 0.05, "tau: the region grow's step (m).");
+ABSL_FLAG(double, range_noise_mm, 1,
+          "The scanner's range noise (1 sigma, constant part, mm): decides a wall's foot.");
+ABSL_FLAG(double, range_noise_ppm, 10, "The scanner's range noise per range (ppm).");
 ABSL_FLAG(double, grid_resolution, 0.01, "Cell of the height grid and the maps (m).");
 ABSL_FLAG(double, max_hole_area, 0, "Gaps larger than this (m^2) stay empty; 0: fill all.");
 ABSL_FLAG(double, deviation_window, 1.0, "Window of the height-deviation map (m).");
@@ -57,6 +60,8 @@ absl::StatusOr<v1::GroundParams> ParamsFromFlags(const std::string& survey_id) {
   params.set_normal_radius(absl::GetFlag(FLAGS_normal_radius));
   params.set_nu(absl::GetFlag(FLAGS_nu));
   params.set_grow_radius(absl::GetFlag(FLAGS_grow_radius));
+  params.set_range_noise_mm(absl::GetFlag(FLAGS_range_noise_mm));
+  params.set_range_noise_ppm(absl::GetFlag(FLAGS_range_noise_ppm));
   params.set_grid_resolution(absl::GetFlag(FLAGS_grid_resolution));
   params.set_max_hole_area_m2(absl::GetFlag(FLAGS_max_hole_area));
   params.set_deviation_window(absl::GetFlag(FLAGS_deviation_window));

@@ -189,6 +189,11 @@ absl::StatusOr<GroundJobOptions> GroundJobOptionsFromParams(const v1::GroundPara
   g.normal_radius = Or(p.normal_radius(), g.normal_radius);
   g.normal_nu = Or(p.nu(), g.normal_nu);
   g.grow_radius = Or(p.grow_radius(), g.grow_radius);
+  if (p.range_noise_mm() < 0 || p.range_noise_ppm() < 0) {
+    return absl::InvalidArgumentError("range_noise_mm, range_noise_ppm: must be >= 0");
+  }
+  g.range_noise = Or(p.range_noise_mm() * 1e-3, g.range_noise);
+  g.range_noise_per_m = Or(p.range_noise_ppm() * 1e-6, g.range_noise_per_m);
   g.grid_resolution = Or(p.grid_resolution(), g.grid_resolution);
   if (absl::Status s = g.Validate(); !s.ok()) return s;
   if (p.max_hole_area_m2() < 0) return absl::InvalidArgumentError("max_hole_area_m2: must be >= 0");
@@ -401,6 +406,10 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
     out.set_points_in(phase.points_in);
     out.set_points_out(phase.points_out);
     out.set_seconds(phase.seconds);
+    out.set_tiles_loaded(phase.cache.loads);
+    out.set_bytes_loaded(phase.cache.bytes_loaded);
+    out.set_tiles_stored(phase.cache.stores);
+    out.set_bytes_stored(phase.cache.bytes_stored);
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
