@@ -26,8 +26,8 @@ for hall in $halls; do
     --flatness=din18202-row3 >"$dir.ground.log" 2>"$dir.time.log"
   job_s=$(sed -n 's/.*Elapsed (wall clock) time (h:mm:ss or m:ss): //p' "$dir.time.log")
   peak_kib=$(sed -n 's/.*Maximum resident set size (kbytes): //p' "$dir.time.log")
-  points=$(python3 -c "import json;r=json.load(open('$dir/out/ground.json'));print(r['surveyPoints'])")
-  scans=$(python3 -c "import json;r=json.load(open('$dir/out/ground.json'));print(len(r['virtualPoints']))")
+  points=$(python3 -c "import json;r=json.load(open('$dir/out/ground.json'));print(r['survey_points'])")
+  scans=$(python3 -c "import json;r=json.load(open('$dir/out/ground.json'));print(len(r['virtual_points']))")
   cells=$(python3 -c "import json;g=json.load(open('$dir/out/ground.json'))['grid'];print(g['width']*g['height'])")
   printf '%-8s %8s %12s %10.1f %10s %10d %12s\n' "$hall" "$scans" "$points" "$ingest_s" "$job_s" \
     $((peak_kib / 1024)) "$cells"
