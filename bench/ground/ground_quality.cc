@@ -175,6 +175,49 @@ std::string BinName(const std::array<double, N>& edges, size_t bin) {
   return absl::StrFormat("%g..%g", edges[bin - 1] * 1e3, edges[bin] * 1e3);
 }
 
+// |grid - true floor| over the cells with data where the floor is exposed, the grid read a band
+// of rows at a time and the p99 taken from a 0.01 mm histogram, so measuring takes no memory
+// that grows with the floor.
+absl::StatusOr<GridError> MeasureGridError(const std::string& path, const GridFrame& frame,
+                                           const simulate::Warehouse& warehouse) {
+  constexpr double kBin = 1e-5;
+  constexpr int kBins = 100000;  // up to 1 m, the rest in the last bin
+  constexpr int kBandRows = 256;
+  GridError error;
+  absl::StatusOr<std::unique_ptr<GridFile>> file = GridFile::Open(path, frame);
+  if (!file.ok()) return file.status();
+  std::vector<int64_t> histogram(kBins, 0);
+  double sum = 0;
+  for (int row0 = 0; row0 < frame.height; row0 += kBandRows) {
+    absl::StatusOr<HeightGrid> band = ReadWindow(**file, 0, row0, frame.width, kBandRows);
+    if (!band.ok()) return band.status();
+    for (int row = 0; row < kBandRows && row0 + row < frame.height; ++row) {
+      for (int col = 0; col < frame.width; ++col) {
+        if (!band->has(col, row)) continue;
+        const double x = frame.CenterX(col), y = frame.CenterY(row0 + row);
+        if (!warehouse.IsFloorAt(x, y)) continue;
+        const double e = std::abs(band->at(col, row) - warehouse.FloorHeight(x, y));
+        ++error.cells;
+        sum += e * e;
+        error.max = std::max(error.max, e);
+        ++histogram[std::min<int64_t>(kBins - 1, static_cast<int64_t>(e / kBin))];
+      }
+    }
+  }
+  if (error.cells == 0) return error;
+  error.rms = std::sqrt(sum / error.cells);
+  const int64_t rank = static_cast<int64_t>(0.99 * (error.cells - 1));
+  int64_t seen = 0;
+  for (int bin = 0; bin < kBins; ++bin) {
+    seen += histogram[bin];
+    if (seen > rank) {
+      error.p99 = (bin + 1) * kBin;
+      break;
+    }
+  }
+  return error;
+}
+
 }  // namespace
 
 void ErrorBreakdown::Add(bool truth, uint8_t label, PointVerdict verdict, double height,
@@ -303,53 +346,6 @@ absl::StatusOr<simulate::SurveyResult> SimulateIntoStore(const simulate::SurveyO
   if (absl::Status s = store->Write(Fence{}, {&commit, 1}); !s.ok()) return s;
   return survey;
 }
-
-namespace {
-
-// |grid - true floor| over the cells with data where the floor is exposed, the grid read a band
-// of rows at a time and the p99 taken from a 0.01 mm histogram, so measuring takes no memory
-// that grows with the floor.
-absl::StatusOr<GridError> MeasureGridError(const std::string& path, const GridFrame& frame,
-                                           const simulate::Warehouse& warehouse) {
-  constexpr double kBin = 1e-5;
-  constexpr int kBins = 100000;  // up to 1 m, the rest in the last bin
-  constexpr int kBandRows = 256;
-  GridError error;
-  absl::StatusOr<std::unique_ptr<GridFile>> file = GridFile::Open(path, frame);
-  if (!file.ok()) return file.status();
-  std::vector<int64_t> histogram(kBins, 0);
-  double sum = 0;
-  for (int row0 = 0; row0 < frame.height; row0 += kBandRows) {
-    absl::StatusOr<HeightGrid> band = ReadWindow(**file, 0, row0, frame.width, kBandRows);
-    if (!band.ok()) return band.status();
-    for (int row = 0; row < kBandRows && row0 + row < frame.height; ++row) {
-      for (int col = 0; col < frame.width; ++col) {
-        if (!band->has(col, row)) continue;
-        const double x = frame.CenterX(col), y = frame.CenterY(row0 + row);
-        if (!warehouse.IsFloorAt(x, y)) continue;
-        const double e = std::abs(band->at(col, row) - warehouse.FloorHeight(x, y));
-        ++error.cells;
-        sum += e * e;
-        error.max = std::max(error.max, e);
-        ++histogram[std::min<int64_t>(kBins - 1, static_cast<int64_t>(e / kBin))];
-      }
-    }
-  }
-  if (error.cells == 0) return error;
-  error.rms = std::sqrt(sum / error.cells);
-  const int64_t rank = static_cast<int64_t>(0.99 * (error.cells - 1));
-  int64_t seen = 0;
-  for (int bin = 0; bin < kBins; ++bin) {
-    seen += histogram[bin];
-    if (seen > rank) {
-      error.p99 = (bin + 1) * kBin;
-      break;
-    }
-  }
-  return error;
-}
-
-}  // namespace
 
 absl::StatusOr<GroundQuality> EvaluateGround(const simulate::SurveyOptions& scene,
                                              const GroundOptions& options,
