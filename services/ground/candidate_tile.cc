@@ -159,6 +159,9 @@ void VoxelDownsampler::Add(double x, double y, double z) {
 }
 
 CandidateTile VoxelDownsampler::Build() && {
+  // The voxel map is the largest part of a tile's working set and is not needed from here on:
+  // released before the tile is built, it does not add to phase 3's peak.
+  absl::flat_hash_map<uint64_t, uint32_t>().swap(index_);
   CandidateTile tile;
   tile.layout = layout_;
   const int cells = layout_.cells();
