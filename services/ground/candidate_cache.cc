@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "common/util/file.h"
 
 namespace scanforge {
 namespace {
@@ -16,18 +17,6 @@ absl::Status WriteScratch(const std::string& path, const std::string& bytes) {
   out.close();
   if (!out) return absl::UnavailableError(absl::StrCat("writing scratch file ", path));
   return absl::OkStatus();
-}
-
-// One read into a buffer of the file's size: streaming the file into a stringstream regrows and
-// copies its buffer, which made reading a tile back twenty times slower (200 ms for 30 MB).
-absl::StatusOr<std::string> ReadScratch(const std::string& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) return absl::UnavailableError(absl::StrCat("opening scratch file ", path));
-  std::string bytes(static_cast<size_t>(in.tellg()), '\0');
-  in.seekg(0);
-  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!in) return absl::UnavailableError(absl::StrCat("reading scratch file ", path));
-  return bytes;
 }
 
 }  // namespace
@@ -152,7 +141,7 @@ absl::StatusOr<std::shared_ptr<const CandidateTile>> CandidateCache::Fetch(const
     // Read without the lock, as Evict writes.
     entry.loading = true;
     mu_.Unlock();
-    absl::StatusOr<std::string> bytes = ReadScratch(PathOf(key));
+    absl::StatusOr<std::string> bytes = ReadFileToString(PathOf(key), "scratch");
     absl::StatusOr<CandidateTile> parsed =
         bytes.ok() ? CandidateTile::Parse(*bytes) : absl::StatusOr<CandidateTile>(bytes.status());
     if (parsed.ok()) tile = std::make_shared<const CandidateTile>(*std::move(parsed));
