@@ -3,6 +3,7 @@ add_library(scanforge_util STATIC
   util/clock.cc
   util/file.cc
   util/ids.cc
+  util/memory.cc
   util/flags.cc
   util/sha256.cc
   util/signals.cc

@@ -11,6 +11,8 @@ add_library(scanforge_ground STATIC
   region_grow.cc
   virtual_point_filter.cc
   virtual_points.cc
+  voxel_columns.cc
+  voxel_downsampler.cc
 )
 target_link_libraries(scanforge_ground PUBLIC scanforge_ground_raster scanforge_proto scanforge_survey scanforge_util
   Eigen3::Eigen absl::status absl::statusor absl::strings absl::str_format absl::flat_hash_map

@@ -11,12 +11,17 @@ namespace scanforge {
 namespace {
 
 // Scratch lives as long as the process: no fsync, no rename.
-absl::Status WriteScratch(const std::string& path, const std::string& bytes) {
+// Writes the tile straight from its columns; returns the bytes written.
+absl::StatusOr<int64_t> WriteScratch(const std::string& path, const CandidateTile& tile) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  int64_t bytes = 0;
+  tile.Serialize([&](absl::string_view piece) {
+    out.write(piece.data(), static_cast<std::streamsize>(piece.size()));
+    bytes += static_cast<int64_t>(piece.size());
+  });
   out.close();
   if (!out) return absl::UnavailableError(absl::StrCat("writing scratch file ", path));
-  return absl::OkStatus();
+  return bytes;
 }
 
 }  // namespace
@@ -68,17 +73,16 @@ absl::Status CandidateCache::Evict() {
       // a reader meanwhile gets the tile back from `held`, which `tile` keeps alive.
       entry.storing = true;
       mu_.Unlock();
-      const std::string bytes = tile->Serialize();
-      absl::Status written = WriteScratch(PathOf(key), bytes);
+      absl::StatusOr<int64_t> written = WriteScratch(PathOf(key), *tile);
       mu_.Lock();
       entry.storing = false;
       if (!written.ok()) {
         if (entry.tile == nullptr) Insert(key, tile);
-        return written;
+        return written.status();
       }
       entry.on_disk = true;
       ++traffic_.stores;
-      traffic_.bytes_stored += static_cast<int64_t>(bytes.size());
+      traffic_.bytes_stored += *written;
     }
   }
   return absl::OkStatus();

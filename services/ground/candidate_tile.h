@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "absl/container/flat_hash_map.h"
+#include "absl/functional/function_ref.h"
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
 #include "common/survey/tile_key.h"
@@ -23,14 +23,21 @@ struct CandidateLayout {
   double voxel_size = 0.005;
   double cell_size = 0.025;  // radius-query index cell
 
+  // Voxel indices of a tile along x and y are below this (Pack gives each 21 bits).
+  static constexpr int64_t kMaxVoxelsPerSide = int64_t{1} << 21;
+
   double origin_x() const { return tile.tx * tile_size; }
   double origin_y() const { return tile.ty * tile_size; }
-  int cells() const;  // index cells per side
-  // The voxel key of a world point of this tile: x, y, z voxel indices packed into 64 bits.
-  uint64_t VoxelOf(double x, double y, double z) const;
+  int cells() const;            // index cells per side
+  int voxels_per_side() const;  // at most kMaxVoxelsPerSide (GroundSegmentation checks it)
+  // The voxel of a world point of this tile: x and y counted from the tile's origin and held
+  // inside the tile (a point on its far edge, or a rounding outside it, takes the edge voxel),
+  // z from the world's z = 0.
+  VoxelIndex IndexOf(double x, double y, double z) const;
+  // x, y, z voxel indices packed into 64 bits, and back.
+  static uint64_t Pack(VoxelIndex index);
   static VoxelIndex Unpack(uint64_t voxel);
-  // A key for the column of voxels at (x, y).
-  static uint64_t Column(int64_t x, int64_t y);
+  uint64_t VoxelOf(double x, double y, double z) const { return Pack(IndexOf(x, y, z)); }
 };
 
 // Phase 3's output for one survey tile (thesis §3.3.2): the centroids of the voxels holding
@@ -63,28 +70,10 @@ struct CandidateTile {
   // the `depth` cells nearest that neighbour, along the edge or in the corner.
   CandidateTile Halo(int dx, int dy, int depth) const;
 
-  std::string Serialize() const;
+  // The scratch format, handed to `write` a piece at a time (a header, then each column) so that
+  // a tile goes to disk without a copy of it in memory.
+  void Serialize(absl::FunctionRef<void(absl::string_view)> write) const;
   static absl::StatusOr<CandidateTile> Parse(absl::string_view bytes);
-};
-
-// Merges a tile's kept points into voxels; Build() sorts the centroids into index cells.
-class VoxelDownsampler {
- public:
-  explicit VoxelDownsampler(const CandidateLayout& layout) : layout_(layout) {}
-  void Add(double x, double y, double z);
-  uint64_t points() const { return points_; }
-  CandidateTile Build() &&;
-
- private:
-  struct Sum {
-    double x = 0, y = 0, z = 0;
-    uint32_t count = 0;
-  };
-  CandidateLayout layout_;
-  absl::flat_hash_map<uint64_t, uint32_t> index_;
-  std::vector<uint64_t> keys_;
-  std::vector<Sum> sums_;
-  uint64_t points_ = 0;
 };
 
 }  // namespace scanforge

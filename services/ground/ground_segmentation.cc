@@ -13,9 +13,12 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
+#include "common/util/memory.h"
 #include "common/util/parallel_for.h"
 #include "services/ground/normal_filter.h"
 #include "services/ground/tile_window.h"
+#include "services/ground/voxel_columns.h"
+#include "services/ground/voxel_downsampler.h"
 
 namespace scanforge {
 namespace {
@@ -101,8 +104,34 @@ struct VoxelClass {
 };
 
 struct TileClasses {
-  absl::flat_hash_map<uint64_t, VoxelClass> voxels;
+  std::vector<VoxelClass> voxels;  // by the centre tile's voxel index
   std::vector<FootFloor> feet;
+};
+
+// The centre tile's voxel of a survey point, through chains of its voxels under VoxelColumns.
+class VoxelFinder {
+ public:
+  explicit VoxelFinder(const CandidateTile& tile)
+      : tile_(tile), columns_(tile.layout), next_(tile.size()) {
+    for (uint32_t i = 0; i < tile.size(); ++i) {
+      uint32_t& head = columns_.head(CandidateLayout::Unpack(tile.voxel[i]));
+      next_[i] = head;
+      head = i;
+    }
+  }
+  // VoxelColumns::kEnd where the point's voxel holds no candidate.
+  uint32_t Find(double x, double y, double z) const {
+    const VoxelIndex k = tile_.layout.IndexOf(x, y, z);
+    const uint64_t key = CandidateLayout::Pack(k);
+    uint32_t i = columns_.head(k);
+    while (i != VoxelColumns::kEnd && tile_.voxel[i] != key) i = next_[i];
+    return i;
+  }
+
+ private:
+  const CandidateTile& tile_;
+  VoxelColumns columns_;
+  std::vector<uint32_t> next_;
 };
 
 // The floor under the foot voxel `i` of the window's centre tile: the plane through the clean
@@ -197,7 +226,7 @@ TileClasses ClassifyVoxels(const TileWindow& window, const GroundTiles& tiles,
   }
   const GroundTileState& state = *states[TileWindow::kCenter];
   TileClasses classes;
-  classes.voxels.reserve(center.size());
+  classes.voxels.resize(center.size());
   for (uint32_t i = 0; i < center.size(); ++i) {
     VoxelClass v;
     v.verdict = state.member.Test(i) ? PointVerdict::kGround
@@ -209,7 +238,7 @@ TileClasses ClassifyVoxels(const TileWindow& window, const GroundTiles& tiles,
           FitFloor(window, i, options.wall_foot_floor_radius, options.max_slope(),
                    [&](int slot, uint32_t j) { return ground(slot, j) && !foot[slot][j]; }));
     }
-    classes.voxels[center.voxel[i]] = v;
+    classes.voxels[i] = v;
   }
   return classes;
 }
@@ -221,6 +250,11 @@ absl::StatusOr<std::unique_ptr<GroundSegmentation>> GroundSegmentation::Create(
   if (absl::Status s = options.Validate(); !s.ok()) return s;
   if (std::max(options.normal_radius, options.grow_radius) > survey->record().tile_size()) {
     return absl::InvalidArgumentError("normal_radius, grow_radius: larger than a survey tile");
+  }
+  if (survey->record().tile_size() / options.voxel_size >= CandidateLayout::kMaxVoxelsPerSide) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "voxel_size: ", options.voxel_size, " m cuts a ", survey->record().tile_size(),
+        " m tile into more than ", CandidateLayout::kMaxVoxelsPerSide, " voxels a side"));
   }
   // Halos as deep as the neighbourhood queries reach, in index cells of half that radius.
   absl::StatusOr<std::unique_ptr<CandidateCache>> cache =
@@ -241,6 +275,7 @@ absl::StatusOr<GroundResult> GroundSegmentation::Run(const GroundMonitor& monito
                      &GroundSegmentation::GrowGround}) {
     if (absl::Status s = CheckStop(monitor); !s.ok()) return s;
     if (absl::Status s = (this->*phase)(monitor, result); !s.ok()) return s;
+    ReleaseFreeMemory();
   }
   if (absl::Status s = Rasterize(grid_path, result); !s.ok()) return s;
   return result;
@@ -346,6 +381,7 @@ absl::Status GroundSegmentation::CoarseSegmentation(const GroundMonitor& monitor
       }
       if (absl::Status put = cache_->Put(std::move(tile)); !put.ok()) return put;
     }
+    ReleaseFreeMemory();
     const size_t done = ++tiles_done;
     Report(monitor, "coarse_segmentation", static_cast<double>(done) / tile_count,
            absl::StrCat(done, "/", tile_count, " tiles"));
@@ -553,26 +589,30 @@ absl::Status GroundSegmentation::Classify(const GroundMonitor& monitor,
     const TileCoord coord = order[t];
     std::vector<PointVerdict> verdict;
     TileClasses classes;
-    std::optional<CandidateLayout> layout;
+    std::optional<TileWindow> window;
+    std::optional<VoxelFinder> finder;
     if (tiles_.Find(coord) != nullptr) {
-      absl::StatusOr<TileWindow> window = TileWindow::Load(*cache_, coord);
-      if (!window.ok()) return window.status();
-      layout = window->center().layout;
+      absl::StatusOr<TileWindow> loaded = TileWindow::Load(*cache_, coord);
+      if (!loaded.ok()) return loaded.status();
+      window = *std::move(loaded);
       classes = ClassifyVoxels(*window, tiles_, options_);
+      finder.emplace(window->center());
     }
     const TileCones cones(*volume_, coord, record.tile_size());
     absl::Status s = survey_->ReadTile(coord, [&](uint32_t scan, const PointBlock& block) {
       verdict.assign(block.size(), PointVerdict::kOutsideVolume);
-      for (size_t i = 0; i < block.size() && !classes.voxels.empty(); ++i) {
+      for (size_t i = 0; i < block.size() && finder.has_value(); ++i) {
         const double x = block.x[i], y = block.y[i], z = block.z[i];
         if (!cones.Contains(x, y, z)) continue;
-        auto it = classes.voxels.find(layout->VoxelOf(x, y, z));
-        if (it == classes.voxels.end()) continue;
-        verdict[i] = it->second.verdict;
-        if (it->second.foot == VoxelClass::kNoFoot) continue;
-        const FootFloor& f = classes.feet[it->second.foot];
-        const double above = z - (f.z + f.gx * (x - layout->origin_x() - f.cx) +
-                                  f.gy * (y - layout->origin_y() - f.cy));
+        const uint32_t voxel = finder->Find(x, y, z);
+        if (voxel == VoxelColumns::kEnd) continue;
+        const VoxelClass& c = classes.voxels[voxel];
+        verdict[i] = c.verdict;
+        if (c.foot == VoxelClass::kNoFoot) continue;
+        const CandidateLayout& layout = window->center().layout;
+        const FootFloor& f = classes.feet[c.foot];
+        const double above = z - (f.z + f.gx * (x - layout.origin_x() - f.cx) +
+                                  f.gy * (y - layout.origin_y() - f.cy));
         // The range noise along the ray, projected on z: how far the floor's points scatter
         // about it here, with the fitted plane's own error.
         const std::array<double, 3>& o = origins[scan];

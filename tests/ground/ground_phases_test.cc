@@ -16,6 +16,7 @@
 #include "services/ground/normal_filter.h"
 #include "services/ground/region_grow.h"
 #include "services/ground/tile_window.h"
+#include "services/ground/voxel_downsampler.h"
 #include "tests/testing/temp_dir.h"
 #include "tests/testing/test_store.h"
 
@@ -29,6 +30,12 @@ VirtualPoint At(double x, double y, double z, double span = 0.01) {
   g.station_z = z + 1.7;
   g.band_low_deg = -55;
   return g;
+}
+
+std::string Bytes(const CandidateTile& tile) {
+  std::string out;
+  tile.Serialize([&](absl::string_view piece) { out.append(piece.data(), piece.size()); });
+  return out;
 }
 
 // The seeds of `inliers` over every tile of `tiles`, read from `cache`.
@@ -98,11 +105,63 @@ TEST(VoxelDownsamplerTest, MergesIntoCentroidsSortedByCell) {
   EXPECT_EQ(tile.cell_start.front(), 0u);
   EXPECT_EQ(tile.cell_start.back(), 2u);
   // Round trip through the scratch format.
-  absl::StatusOr<CandidateTile> parsed = CandidateTile::Parse(tile.Serialize());
+  absl::StatusOr<CandidateTile> parsed = CandidateTile::Parse(Bytes(tile));
   ASSERT_TRUE(parsed.ok()) << parsed.status();
   EXPECT_EQ(parsed->voxel, tile.voxel);
   EXPECT_EQ(parsed->z, tile.z);
-  EXPECT_FALSE(CandidateTile::Parse(tile.Serialize().substr(0, 40)).ok());
+  EXPECT_FALSE(CandidateTile::Parse(Bytes(tile).substr(0, 40)).ok());
+}
+
+// Every voxel's centroid and count against a double-precision reference, at the default voxel
+// (a head per voxel column) and at 1 mm (five columns a head and axis), with points on and just
+// outside the tile's edges, which take the edge voxels.
+TEST(VoxelDownsamplerTest, MatchesAReferenceAtEveryHeadSpan) {
+  for (double voxel : {0.005, 0.001}) {
+    SCOPED_TRACE(voxel);
+    CandidateLayout layout{TileCoord{-2, 3}, 10, voxel, 0.025};
+    VoxelDownsampler downsampler(layout);
+    struct Sum {
+      double x = 0, y = 0, z = 0;
+      uint32_t n = 0;
+    };
+    std::map<uint64_t, Sum> reference;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1e-9, 10 + 1e-9), h(-0.04, 0.04);
+    auto add = [&](double x, double y, double z) {
+      downsampler.Add(x, y, z);
+      const VoxelIndex k = layout.IndexOf(x, y, z);
+      ASSERT_GE(k.x, 0);
+      ASSERT_LT(k.x, layout.voxels_per_side());
+      Sum& s = reference[layout.VoxelOf(x, y, z)];
+      s.x += x - layout.origin_x(), s.y += y - layout.origin_y(), s.z += z, ++s.n;
+    };
+    // Clusters, so that voxels hold several points.
+    for (int c = 0; c < 20000; ++c) {
+      const double x = layout.origin_x() + u(rng), y = layout.origin_y() + u(rng), z = h(rng);
+      for (int k = 0; k < 4; ++k) add(x + k * 1e-4, y - k * 1e-4, z + k * 2e-4);
+    }
+    add(layout.origin_x() + 10, layout.origin_y() + 10, 0.001);  // the far corner
+    add(layout.origin_x() - 1e-7, layout.origin_y() + 5, 0.001);
+    EXPECT_EQ(downsampler.voxels(), reference.size());
+    CandidateTile tile = std::move(downsampler).Build();
+    ASSERT_EQ(tile.size(), reference.size());
+    for (uint32_t i = 0; i < tile.size(); ++i) {
+      const Sum& s = reference.at(tile.voxel[i]);
+      ASSERT_EQ(tile.count[i], s.n);
+      ASSERT_NEAR(tile.x[i], s.x / s.n, 2e-6);
+      ASSERT_NEAR(tile.y[i], s.y / s.n, 2e-6);
+      ASSERT_NEAR(tile.z[i], s.z / s.n, 1e-7);
+    }
+    // Sorted by index cell.
+    for (int c = 0; c + 1 < static_cast<int>(tile.cell_start.size()); ++c) {
+      for (uint32_t i = tile.cell_start[c]; i < tile.cell_start[c + 1]; ++i) {
+        const int cells = layout.cells();
+        ASSERT_EQ(std::clamp(static_cast<int>(tile.x[i] / 0.025), 0, cells - 1) +
+                      cells * std::clamp(static_cast<int>(tile.y[i] / 0.025), 0, cells - 1),
+                  c);
+      }
+    }
+  }
 }
 
 TEST(CandidateTileTest, HalosHoldTheCellsAlongEachEdgeWithTheirSourceIndex) {
@@ -127,7 +186,7 @@ TEST(CandidateTileTest, HalosHoldTheCellsAlongEachEdgeWithTheirSourceIndex) {
   EXPECT_EQ(south_west.size(), 4u);
   EXPECT_LT(south_west.WorldX(3), 0.05);
   EXPECT_LT(south_west.WorldY(3), 0.05);
-  absl::StatusOr<CandidateTile> parsed = CandidateTile::Parse(east.Serialize());
+  absl::StatusOr<CandidateTile> parsed = CandidateTile::Parse(Bytes(east));
   ASSERT_TRUE(parsed.ok());
   EXPECT_EQ(parsed->source, east.source);
   EXPECT_EQ(parsed->cell_x0, 398);

@@ -41,6 +41,9 @@ ABSL_FLAG(std::string, lanes, "",
 ABSL_FLAG(bool, skip_las, false, "Do not write the classified LAS of the survey.");
 ABSL_FLAG(bool, skip_e57, false, "Do not write the ground E57.");
 ABSL_FLAG(int, threads, 2, "Worker threads.");
+ABSL_FLAG(int64_t, cache_mib, 768,
+          "Memory for the down-sampled candidates of phases 3-5 (MiB); tiles beyond it wait in "
+          "scratch files.");
 
 ABSL_DECLARE_FLAG(std::string, data_dir);
 
@@ -114,6 +117,11 @@ int RunGroundCommand(int argc, char** argv) {
   const int threads = absl::GetFlag(FLAGS_threads);
   if (threads < 1 || threads > 256) return UsageError(kCommand, "--threads: 1 to 256");
   options->segmentation.threads = threads;
+  const int64_t cache_mib = absl::GetFlag(FLAGS_cache_mib);
+  if (cache_mib < 1 || cache_mib > (int64_t{1} << 20)) {
+    return UsageError(kCommand, "--cache_mib: 1 to 1048576");
+  }
+  options->segmentation.tile_cache_bytes = cache_mib << 20;
 
   absl::StatusOr<LocalStoreSession> session =
       LocalStoreSession::Open(absl::GetFlag(FLAGS_data_dir));

@@ -11,6 +11,7 @@
 #include "common/util/atomic_file.h"
 #include "common/util/ids.h"
 #include "common/util/json.h"
+#include "common/util/memory.h"
 #include "services/ground/analysis/deviation_map.h"
 #include "services/ground/color_scale.h"
 
@@ -261,34 +262,14 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
   ReportVirtualPoints(*result, report);
   for (const std::string& w : result->warnings) report.add_warnings(w);
 
-  // Gap filling (§3.3.5).
-  if (monitor.progress) monitor.progress("gap_filling", 0, "");
+  // The colour scale of the ground E57 and the height map: the measured cells' heights, so that
+  // the points can be written while the candidates are still in memory, before the gap filling.
   const GridFrame& frame = result->grid;
   absl::StatusOr<std::unique_ptr<GridFile>> lowest = GridFile::Open(lowest_path, frame);
   if (!lowest.ok()) return lowest.status();
-  absl::StatusOr<std::unique_ptr<GridFile>> filled =
-      GridFile::Create(staging->Add(kHeightGridFile), frame);
-  if (!filled.ok()) return filled.status();
-  absl::StatusOr<GapFillStats> fill = FillGapsTiled(**lowest, **filled, options.fill);
-  if (!fill.ok()) return fill.status();
-  lowest->reset();
-  std::filesystem::remove(lowest_path);
-  absl::StatusOr<std::pair<double, double>> range = HeightColorRange(**filled, 0.005, 0.995);
+  absl::StatusOr<std::pair<double, double>> range = HeightColorRange(**lowest, 0.005, 0.995);
   if (!range.ok()) return range.status();
   const auto [low, high] = *range;
-  v1::GroundGridReport& grid = *report.mutable_grid();
-  grid.set_origin_x(frame.origin_x);
-  grid.set_origin_y(frame.origin_y);
-  grid.set_resolution(frame.resolution);
-  grid.set_width(frame.width);
-  grid.set_height(frame.height);
-  grid.set_cells_measured(result->phases.back().points_out);
-  grid.set_cells_filled(fill->cells_filled);
-  grid.set_cells_empty(fill->cells_left_empty);
-  grid.set_holes_filled(fill->holes_filled);
-  grid.set_fill_seconds(fill->seconds);
-  grid.set_min_z(low);
-  grid.set_max_z(high);
 
   // The survey points with their verdicts: the classified LAS and the coloured ground E57.
   const uint32_t fields = CommonFields(survey);
@@ -354,6 +335,32 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
     if (absl::Status s = writer->Finish(); !s.ok()) return s;
   }
   report.set_ground_points(ground_points);
+  // The candidates are not needed past the classification; the maps get their memory.
+  segmentation->reset();
+  ReleaseFreeMemory();
+
+  // Gap filling (§3.3.5).
+  if (monitor.progress) monitor.progress("gap_filling", 0, "");
+  absl::StatusOr<std::unique_ptr<GridFile>> filled =
+      GridFile::Create(staging->Add(kHeightGridFile), frame);
+  if (!filled.ok()) return filled.status();
+  absl::StatusOr<GapFillStats> fill = FillGapsTiled(**lowest, **filled, options.fill);
+  if (!fill.ok()) return fill.status();
+  lowest->reset();
+  std::filesystem::remove(lowest_path);
+  v1::GroundGridReport& grid = *report.mutable_grid();
+  grid.set_origin_x(frame.origin_x);
+  grid.set_origin_y(frame.origin_y);
+  grid.set_resolution(frame.resolution);
+  grid.set_width(frame.width);
+  grid.set_height(frame.height);
+  grid.set_cells_measured(result->phases.back().points_out);
+  grid.set_cells_filled(fill->cells_filled);
+  grid.set_cells_empty(fill->cells_left_empty);
+  grid.set_holes_filled(fill->holes_filled);
+  grid.set_fill_seconds(fill->seconds);
+  grid.set_min_z(low);
+  grid.set_max_z(high);
 
   // The grid and the maps (thesis §2.5.1).
   if (monitor.progress) monitor.progress("maps", 0, "");
@@ -389,10 +396,12 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
   render.tolerance_m = options.regions.tolerance_m;  // the analysis shades what the regions box
   render.min_height_m = low;
   render.max_height_m = high;
-  for (const auto& [name, png] :
-       {std::pair{kHeightMapFile, RenderHeightMap(**filled, render)},
-        std::pair{kDeviationMapFile, RenderDeviationMap(**deviation, render)},
-        std::pair{kAnalysisMapFile, RenderAnalysisMap(**deviation, *regions, render)}}) {
+  // One image at a time: each holds its pixels and its PNG bytes.
+  for (const char* name : {kHeightMapFile, kDeviationMapFile, kAnalysisMapFile}) {
+    const absl::StatusOr<std::string> png =
+        name == kHeightMapFile      ? RenderHeightMap(**filled, render)
+        : name == kDeviationMapFile ? RenderDeviationMap(**deviation, render)
+                                    : RenderAnalysisMap(**deviation, *regions, render);
     if (!png.ok()) return png.status();
     if (absl::Status s = staging->Write(name, *png); !s.ok()) return s;
   }

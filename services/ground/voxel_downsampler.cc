@@ -1,0 +1,88 @@
+#include "services/ground/voxel_downsampler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace scanforge {
+
+VoxelDownsampler::VoxelDownsampler(const CandidateLayout& layout)
+    : layout_(layout), columns_(std::in_place, layout) {}
+
+void VoxelDownsampler::Add(double x, double y, double z) {
+  const VoxelIndex k = layout_.IndexOf(x, y, z);
+  const uint64_t key = CandidateLayout::Pack(k);
+  const uint32_t low = static_cast<uint32_t>(key), high = static_cast<uint32_t>(key >> 32);
+  uint32_t& head = columns_->head(k);
+  uint32_t i = head;
+  while (i != VoxelColumns::kEnd && (at(i).key_low != low || at(i).key_high != high))
+    i = at(i).next;
+  if (i == VoxelColumns::kEnd) {
+    if ((size_ >> kChunkBits) == chunks_.size()) {
+      chunks_.push_back(std::make_unique<Voxel[]>(size_t{1} << kChunkBits));
+    }
+    i = size_++;
+    at(i) = Voxel{0, 0, 0, 0, head, low, high};
+    head = i;
+  }
+  // Offsets from the voxel's corner are below a voxel's size, so float sums keep sub-micrometre
+  // centroids for any number of points a voxel can hold.
+  Voxel& v = at(i);
+  const double voxel = layout_.voxel_size;
+  v.dx += static_cast<float>(x - layout_.origin_x() - k.x * voxel);
+  v.dy += static_cast<float>(y - layout_.origin_y() - k.y * voxel);
+  v.dz += static_cast<float>(z - k.z * voxel);
+  ++v.count;
+  ++points_;
+}
+
+CandidateTile VoxelDownsampler::Build() && {
+  columns_.reset();
+  CandidateTile tile;
+  tile.layout = layout_;
+  const int cells = layout_.cells();
+  tile.cells_x = tile.cells_y = cells;
+  const size_t n = size_;
+  const double voxel = layout_.voxel_size;
+  auto centroid = [&](uint32_t i, double& x, double& y, double& z) {
+    Voxel& v = at(i);
+    const VoxelIndex k = CandidateLayout::Unpack(uint64_t{v.key_high} << 32 | v.key_low);
+    x = k.x * voxel + static_cast<double>(v.dx) / v.count;
+    y = k.y * voxel + static_cast<double>(v.dy) / v.count;
+    z = k.z * voxel + static_cast<double>(v.dz) / v.count;
+  };
+  std::vector<uint32_t> cell_of(n);
+  std::vector<uint32_t> cell_count(static_cast<size_t>(cells) * cells + 1, 0);
+  for (uint32_t i = 0; i < n; ++i) {
+    double x, y, z;
+    centroid(i, x, y, z);
+    const int cx = std::clamp(static_cast<int>(x / layout_.cell_size), 0, cells - 1);
+    const int cy = std::clamp(static_cast<int>(y / layout_.cell_size), 0, cells - 1);
+    cell_of[i] = static_cast<uint32_t>(cy * cells + cx);
+    ++cell_count[cell_of[i] + 1];
+  }
+  std::partial_sum(cell_count.begin(), cell_count.end(), cell_count.begin());
+  tile.cell_start = cell_count;
+  tile.x.resize(n);
+  tile.y.resize(n);
+  tile.z.resize(n);
+  tile.count.resize(n);
+  tile.voxel.resize(n);
+  for (uint32_t i = 0; i < n; ++i) {
+    const uint32_t slot = cell_count[cell_of[i]]++;
+    double x, y, z;
+    centroid(i, x, y, z);
+    const Voxel& v = at(i);
+    tile.x[slot] = static_cast<float>(x);
+    tile.y[slot] = static_cast<float>(y);
+    tile.z[slot] = static_cast<float>(z);
+    tile.count[slot] = v.count;
+    tile.voxel[slot] = uint64_t{v.key_high} << 32 | v.key_low;
+    // Each chunk is done with once its last voxel is placed.
+    if (((i + 1) & ((1u << kChunkBits) - 1)) == 0) chunks_[i >> kChunkBits].reset();
+  }
+  chunks_.clear();
+  return tile;
+}
+
+}  // namespace scanforge
