@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
-#include "common/util/file.h"
 
 namespace scanforge {
 namespace {
@@ -22,6 +21,20 @@ absl::StatusOr<int64_t> WriteScratch(const std::string& path, const CandidateTil
   out.close();
   if (!out) return absl::UnavailableError(absl::StrCat("writing scratch file ", path));
   return bytes;
+}
+
+// Reads a tile straight into its columns; `bytes` counts what was read.
+absl::StatusOr<CandidateTile> ReadScratch(const std::string& path, int64_t& bytes) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return absl::UnavailableError(absl::StrCat("reading scratch file ", path));
+  absl::StatusOr<CandidateTile> tile = CandidateTile::Parse([&](char* out, size_t size) {
+    in.read(out, static_cast<std::streamsize>(size));
+    bytes += in.gcount();
+    return static_cast<size_t>(in.gcount());
+  });
+  if (in.bad()) return absl::UnavailableError(absl::StrCat("reading scratch file ", path));
+  if (!tile.ok()) return absl::DataLossError(absl::StrCat(path, ": ", tile.status().message()));
+  return tile;
 }
 
 }  // namespace
@@ -145,15 +158,14 @@ absl::StatusOr<std::shared_ptr<const CandidateTile>> CandidateCache::Fetch(const
     // Read without the lock, as Evict writes.
     entry.loading = true;
     mu_.Unlock();
-    absl::StatusOr<std::string> bytes = ReadFileToString(PathOf(key), "scratch");
-    absl::StatusOr<CandidateTile> parsed =
-        bytes.ok() ? CandidateTile::Parse(*bytes) : absl::StatusOr<CandidateTile>(bytes.status());
+    int64_t bytes = 0;
+    absl::StatusOr<CandidateTile> parsed = ReadScratch(PathOf(key), bytes);
     if (parsed.ok()) tile = std::make_shared<const CandidateTile>(*std::move(parsed));
     mu_.Lock();
     entry.loading = false;
     if (!parsed.ok()) return parsed.status();
     ++traffic_.loads;
-    traffic_.bytes_loaded += static_cast<int64_t>(bytes->size());
+    traffic_.bytes_loaded += bytes;
   }
   Insert(key, tile);
   if (absl::Status s = Evict(); !s.ok()) return s;

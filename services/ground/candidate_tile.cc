@@ -30,12 +30,9 @@ void Write(absl::FunctionRef<void(absl::string_view)> write, const std::vector<T
 }
 
 template <typename T>
-bool Take(absl::string_view& in, size_t n, std::vector<T>& column) {
-  if (in.size() < n * sizeof(T)) return false;
+bool Take(absl::FunctionRef<size_t(char*, size_t)> read, size_t n, std::vector<T>& column) {
   column.resize(n);
-  std::memcpy(column.data(), in.data(), n * sizeof(T));
-  in.remove_prefix(n * sizeof(T));
-  return true;
+  return read(reinterpret_cast<char*>(column.data()), n * sizeof(T)) == n * sizeof(T);
 }
 
 }  // namespace
@@ -121,11 +118,12 @@ void CandidateTile::Serialize(absl::FunctionRef<void(absl::string_view)> write) 
   Write(write, source);
 }
 
-absl::StatusOr<CandidateTile> CandidateTile::Parse(absl::string_view in) {
+absl::StatusOr<CandidateTile> CandidateTile::Parse(
+    absl::FunctionRef<size_t(char* out, size_t size)> read) {
   Header header;
-  if (in.size() < sizeof(header)) return absl::DataLossError("candidate tile: truncated header");
-  std::memcpy(&header, in.data(), sizeof(header));
-  in.remove_prefix(sizeof(header));
+  if (read(reinterpret_cast<char*>(&header), sizeof(header)) != sizeof(header)) {
+    return absl::DataLossError("candidate tile: truncated header");
+  }
   if (header.magic != kMagic) return absl::DataLossError("candidate tile: bad magic");
   CandidateTile out;
   out.layout = {TileCoord{header.tile[0], header.tile[1]}, header.sizes[0], header.sizes[1],
@@ -135,10 +133,11 @@ absl::StatusOr<CandidateTile> CandidateTile::Parse(absl::string_view in) {
   out.cells_x = header.cells[2];
   out.cells_y = header.cells[3];
   const size_t n = header.points;
-  if (!Take(in, n, out.x) || !Take(in, n, out.y) || !Take(in, n, out.z) ||
-      !Take(in, n, out.count) || !Take(in, n, out.voxel) ||
-      !Take(in, header.cell_starts, out.cell_start) || !Take(in, header.sources, out.source) ||
-      !in.empty()) {
+  char extra;
+  if (!Take(read, n, out.x) || !Take(read, n, out.y) || !Take(read, n, out.z) ||
+      !Take(read, n, out.count) || !Take(read, n, out.voxel) ||
+      !Take(read, header.cell_starts, out.cell_start) || !Take(read, header.sources, out.source) ||
+      read(&extra, 1) != 0) {
     return absl::DataLossError(absl::StrCat("candidate tile ", header.tile[0], ",", header.tile[1],
                                             ": size does not match its ", n, " points"));
   }

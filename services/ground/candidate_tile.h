@@ -73,7 +73,10 @@ struct CandidateTile {
   // The scratch format, handed to `write` a piece at a time (a header, then each column) so that
   // a tile goes to disk without a copy of it in memory.
   void Serialize(absl::FunctionRef<void(absl::string_view)> write) const;
-  static absl::StatusOr<CandidateTile> Parse(absl::string_view bytes);
+  // Reads the scratch format from `read`, which copies up to `size` next bytes into `out` and
+  // returns how many it copied (fewer only at the input's end); the columns are read in place.
+  static absl::StatusOr<CandidateTile> Parse(
+      absl::FunctionRef<size_t(char* out, size_t size)> read);
 };
 
 }  // namespace scanforge

@@ -15,8 +15,9 @@ void VoxelDownsampler::Add(double x, double y, double z) {
   const uint32_t low = static_cast<uint32_t>(key), high = static_cast<uint32_t>(key >> 32);
   uint32_t& head = columns_->head(k);
   uint32_t i = head;
-  while (i != VoxelColumns::kEnd && (at(i).key_low != low || at(i).key_high != high))
+  while (i != VoxelColumns::kEnd && (at(i).key_low != low || at(i).key_high != high)) {
     i = at(i).next;
+  }
   if (i == VoxelColumns::kEnd) {
     if ((size_ >> kChunkBits) == chunks_.size()) {
       chunks_.push_back(std::make_unique<Voxel[]>(size_t{1} << kChunkBits));
@@ -25,8 +26,8 @@ void VoxelDownsampler::Add(double x, double y, double z) {
     at(i) = Voxel{0, 0, 0, 0, head, low, high};
     head = i;
   }
-  // Offsets from the voxel's corner are below a voxel's size, so float sums keep sub-micrometre
-  // centroids for any number of points a voxel can hold.
+  // Offsets from the voxel's corner are below a voxel's size, so float sums put a centroid of N
+  // points within about N x 0.3 nm of the exact one at 5 mm voxels (0.3 um for a thousand).
   Voxel& v = at(i);
   const double voxel = layout_.voxel_size;
   v.dx += static_cast<float>(x - layout_.origin_x() - k.x * voxel);

@@ -3,6 +3,7 @@
 // the classification of the survey points at a wall's foot.
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <random>
 #include <thread>
@@ -36,6 +37,15 @@ std::string Bytes(const CandidateTile& tile) {
   std::string out;
   tile.Serialize([&](absl::string_view piece) { out.append(piece.data(), piece.size()); });
   return out;
+}
+
+absl::StatusOr<CandidateTile> Parse(absl::string_view bytes) {
+  return CandidateTile::Parse([&](char* out, size_t size) {
+    const size_t n = std::min(size, bytes.size());
+    std::memcpy(out, bytes.data(), n);
+    bytes.remove_prefix(n);
+    return n;
+  });
 }
 
 // The seeds of `inliers` over every tile of `tiles`, read from `cache`.
@@ -105,11 +115,13 @@ TEST(VoxelDownsamplerTest, MergesIntoCentroidsSortedByCell) {
   EXPECT_EQ(tile.cell_start.front(), 0u);
   EXPECT_EQ(tile.cell_start.back(), 2u);
   // Round trip through the scratch format.
-  absl::StatusOr<CandidateTile> parsed = CandidateTile::Parse(Bytes(tile));
+  absl::StatusOr<CandidateTile> parsed = Parse(Bytes(tile));
   ASSERT_TRUE(parsed.ok()) << parsed.status();
   EXPECT_EQ(parsed->voxel, tile.voxel);
   EXPECT_EQ(parsed->z, tile.z);
-  EXPECT_FALSE(CandidateTile::Parse(Bytes(tile).substr(0, 40)).ok());
+  EXPECT_FALSE(Parse(Bytes(tile).substr(0, 40)).ok());
+  EXPECT_FALSE(Parse(Bytes(tile).substr(0, Bytes(tile).size() - 1)).ok());
+  EXPECT_FALSE(Parse(Bytes(tile) + "x").ok());
 }
 
 // Every voxel's centroid and count against a double-precision reference, at the default voxel
@@ -186,7 +198,7 @@ TEST(CandidateTileTest, HalosHoldTheCellsAlongEachEdgeWithTheirSourceIndex) {
   EXPECT_EQ(south_west.size(), 4u);
   EXPECT_LT(south_west.WorldX(3), 0.05);
   EXPECT_LT(south_west.WorldY(3), 0.05);
-  absl::StatusOr<CandidateTile> parsed = CandidateTile::Parse(Bytes(east));
+  absl::StatusOr<CandidateTile> parsed = Parse(Bytes(east));
   ASSERT_TRUE(parsed.ok());
   EXPECT_EQ(parsed->source, east.source);
   EXPECT_EQ(parsed->cell_x0, 398);
