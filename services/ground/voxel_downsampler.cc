@@ -52,34 +52,44 @@ CandidateTile VoxelDownsampler::Build() && {
     y = k.y * voxel + static_cast<double>(v.dy) / v.count;
     z = k.z * voxel + static_cast<double>(v.dz) / v.count;
   };
-  std::vector<uint32_t> cell_of(n);
+  // Each voxel's place in index-cell order (stable: first hit first within a cell).
+  std::vector<uint32_t> place(n);
   std::vector<uint32_t> cell_count(static_cast<size_t>(cells) * cells + 1, 0);
   for (uint32_t i = 0; i < n; ++i) {
     double x, y, z;
     centroid(i, x, y, z);
     const int cx = std::clamp(static_cast<int>(x / layout_.cell_size), 0, cells - 1);
     const int cy = std::clamp(static_cast<int>(y / layout_.cell_size), 0, cells - 1);
-    cell_of[i] = static_cast<uint32_t>(cy * cells + cx);
-    ++cell_count[cell_of[i] + 1];
+    place[i] = static_cast<uint32_t>(cy * cells + cx);
+    ++cell_count[place[i] + 1];
   }
   std::partial_sum(cell_count.begin(), cell_count.end(), cell_count.begin());
   tile.cell_start = cell_count;
-  tile.x.resize(n);
-  tile.y.resize(n);
-  tile.z.resize(n);
-  tile.count.resize(n);
-  tile.voxel.resize(n);
+  for (uint32_t i = 0; i < n; ++i) place[i] = cell_count[place[i]]++;
+  // The records are put in that order where they are, so that the tile's columns can then be
+  // appended while the chunks behind them are freed: the build never holds both in full.
   for (uint32_t i = 0; i < n; ++i) {
-    const uint32_t slot = cell_count[cell_of[i]]++;
+    while (place[i] != i) {
+      const uint32_t j = place[i];
+      std::swap(at(i), at(j));
+      std::swap(place[i], place[j]);
+    }
+  }
+  std::vector<uint32_t>().swap(place);
+  tile.x.reserve(n);
+  tile.y.reserve(n);
+  tile.z.reserve(n);
+  tile.count.reserve(n);
+  tile.voxel.reserve(n);
+  for (uint32_t i = 0; i < n; ++i) {
     double x, y, z;
     centroid(i, x, y, z);
     const Voxel& v = at(i);
-    tile.x[slot] = static_cast<float>(x);
-    tile.y[slot] = static_cast<float>(y);
-    tile.z[slot] = static_cast<float>(z);
-    tile.count[slot] = v.count;
-    tile.voxel[slot] = uint64_t{v.key_high} << 32 | v.key_low;
-    // Each chunk is done with once its last voxel is placed.
+    tile.x.push_back(static_cast<float>(x));
+    tile.y.push_back(static_cast<float>(y));
+    tile.z.push_back(static_cast<float>(z));
+    tile.count.push_back(v.count);
+    tile.voxel.push_back(uint64_t{v.key_high} << 32 | v.key_low);
     if (((i + 1) & ((1u << kChunkBits) - 1)) == 0) chunks_[i >> kChunkBits].reset();
   }
   chunks_.clear();
