@@ -7,6 +7,7 @@
 #include <google/protobuf/util/json_util.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
@@ -122,6 +123,19 @@ TEST_F(GroundJobTest, WritesEveryDeliverable) {
   }
   EXPECT_EQ(las_points, report->survey_points());
   EXPECT_EQ(las_ground, report->ground_points());
+  // The points carry no GPS time: format 0 or 2 (with colour), and nothing more a point.
+  {
+    const std::string las = *ReadFileToString(out + "/classified.las", "las");
+    ASSERT_GT(las.size(), 107u);
+    uint32_t point_offset;
+    uint16_t record_length;
+    std::memcpy(&point_offset, las.data() + 96, sizeof(point_offset));
+    std::memcpy(&record_length, las.data() + 105, sizeof(record_length));
+    const int point_format = static_cast<uint8_t>(las[104]);
+    EXPECT_TRUE(point_format == 0 || point_format == 2) << point_format;
+    EXPECT_EQ(record_length, point_format == 2 ? 26 : 20);
+    EXPECT_EQ(las.size(), point_offset + las_points * record_length);
+  }
 
   // Ground E57: the ground points, coloured cool (low) to warm (high).
   {

@@ -7,6 +7,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
+#include "common/formats/las/las_writer.h"
 #include "common/formats/registry.h"
 #include "common/util/atomic_file.h"
 #include "common/util/ids.h"
@@ -275,8 +276,11 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
   const uint32_t fields = CommonFields(survey);
   std::unique_ptr<PointWriter> las, e57;
   if (options.classified_las) {
+    // Points carry no GPS time: formats 0 and 2 spare the 8 bytes a point that 1 and 3 fill with 0.
+    LasWriterOptions las_options;
+    las_options.point_format = (fields & kFieldColor) != 0 ? 2 : 0;
     absl::StatusOr<std::unique_ptr<PointWriter>> writer =
-        OpenPointWriter(staging->Add(kClassifiedLasFile), PointFormat::kLas);
+        OpenLasWriter(staging->Add(kClassifiedLasFile), las_options);
     if (!writer.ok()) return writer.status();
     las = *std::move(writer);
     ScanInfo info;
