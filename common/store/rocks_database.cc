@@ -107,6 +107,10 @@ absl::StatusOr<std::optional<std::string>> RocksDatabase::Get(Column column,
 absl::Status RocksDatabase::Scan(Column column, absl::string_view begin, absl::string_view end,
                                  ScanVisitor visit) {
   rocksdb::ReadOptions read_options;
+  // Scans are bulk reads (a tile's blocks, a survey's scans) that are not read again soon: kept
+  // out of the block cache, they do not evict what point lookups use, and a pass over a large
+  // survey does not leave the cache full.
+  read_options.fill_cache = false;
   rocksdb::Slice lower(begin.data(), begin.size());
   rocksdb::Slice upper(end.data(), end.size());
   read_options.iterate_lower_bound = &lower;

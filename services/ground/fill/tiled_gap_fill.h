@@ -21,7 +21,10 @@ namespace scanforge {
 // border or exceeds max_hole_area_m2) the fine gap is left empty, as FillGaps leaves it.
 struct TiledGapFillOptions {
   GapFillOptions gaps;
-  int block_cells = 1024;  // block side
+  // Block side. The solver's memory follows the gap cells in a window: with 1024-cell blocks
+  // (1536² windows) a large gap on a 112 × 84 m hall took 190 MB a thread; 512 (1024² windows)
+  // holds that under half, for 1.8× the window cells per block cell.
+  int block_cells = 512;
   // 2.56 m at 1 cm: most holes under pallets, columns and scan shadows fill exactly.
   int halo_cells = 256;
   int overview_factor = 8;  // at least; raised to fit max_overview_cells
