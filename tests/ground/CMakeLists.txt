@@ -18,3 +18,9 @@ add_executable(ground_job_test ground_job_test.cc)
 target_link_libraries(ground_job_test PRIVATE scanforge_ground_job scanforge_ground_quality
   ${OpenCV_LIBS} GTest::gtest_main)
 gtest_discover_tests(ground_job_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+add_executable(ground_memory_test ground_memory_test.cc)
+target_link_libraries(ground_memory_test PRIVATE GTest::gtest_main)
+target_compile_definitions(ground_memory_test PRIVATE SCANFORGE_CLI_BIN="$<TARGET_FILE:scanforge>")
+add_dependencies(ground_memory_test scanforge)
+gtest_discover_tests(ground_memory_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

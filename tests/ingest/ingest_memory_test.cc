@@ -4,15 +4,12 @@
 // larger survey would take. Tiles buffer up to SurveyWriterOptions::block_points points each, so
 // memory grows with the input only until every tile's buffer has filled once (a 60 x 40 m floor
 // has 24 tiles: 1.6 M points); both sizes are past that.
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 
 #include "common/formats/e57/e57_writer.h"
 #include "gtest/gtest.h"
+#include "tests/testing/cli_process.h"
 #include "tests/testing/temp_dir.h"
 
 namespace scanforge {
@@ -47,21 +44,9 @@ void WriteSurvey(const std::string& path, int points) {
 
 // Peak RSS in MiB of `scanforge ingest FILE --data_dir=DIR`; fails the test if it fails.
 long IngestPeakMiB(const std::string& file, const std::string& data_dir) {
-  pid_t pid = fork();
-  if (pid == 0) {
-    if (freopen("/dev/null", "w", stdout) == nullptr ||
-        freopen("/dev/null", "w", stderr) == nullptr) {
-      _exit(126);
-    }
-    execl(SCANFORGE_CLI_BIN, SCANFORGE_CLI_BIN, "ingest", file.c_str(),
-          ("--data_dir=" + data_dir).c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  int status = 0;
-  struct rusage usage {};
-  wait4(pid, &status, 0, &usage);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "ingest of " << file << " failed";
-  return usage.ru_maxrss / 1024;  // ru_maxrss is in KiB on Linux
+  const ProcessRun run = RunProcess({SCANFORGE_CLI_BIN, "ingest", file, "--data_dir=" + data_dir});
+  EXPECT_TRUE(run.ok) << "ingest of " << file << " failed";
+  return run.peak_mib;
 }
 
 TEST(IngestMemoryTest, PeakMemoryIsFlatInTheSurveySize) {
