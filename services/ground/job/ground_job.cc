@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <functional>
+#include <utility>
 
 #include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
@@ -400,12 +402,13 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
   render.tolerance_m = options.regions.tolerance_m;  // the analysis shades what the regions box
   render.min_height_m = low;
   render.max_height_m = high;
-  // One image at a time: each holds its pixels and its PNG bytes.
-  for (const char* name : {kHeightMapFile, kDeviationMapFile, kAnalysisMapFile}) {
-    const absl::StatusOr<std::string> png =
-        name == kHeightMapFile      ? RenderHeightMap(**filled, render)
-        : name == kDeviationMapFile ? RenderDeviationMap(**deviation, render)
-                                    : RenderAnalysisMap(**deviation, *regions, render);
+  // Rendered and written one at a time: each holds its pixels and its PNG bytes.
+  const std::pair<const char*, std::function<absl::StatusOr<std::string>()>> maps[] = {
+      {kHeightMapFile, [&] { return RenderHeightMap(**filled, render); }},
+      {kDeviationMapFile, [&] { return RenderDeviationMap(**deviation, render); }},
+      {kAnalysisMapFile, [&] { return RenderAnalysisMap(**deviation, *regions, render); }}};
+  for (const auto& [name, draw] : maps) {
+    const absl::StatusOr<std::string> png = draw();
     if (!png.ok()) return png.status();
     if (absl::Status s = staging->Write(name, *png); !s.ok()) return s;
   }
