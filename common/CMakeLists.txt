@@ -3,8 +3,11 @@ add_library(scanforge_util STATIC
   util/clock.cc
   util/file.cc
   util/ids.cc
+  util/media_type.cc
   util/memory.cc
   util/flags.cc
+  util/numbers.cc
+  util/scoped_directory.cc
   util/sha256.cc
   util/signals.cc
 )
@@ -33,7 +36,7 @@ add_library(scanforge_remote_store STATIC store/remote_store.cc)
 target_link_libraries(scanforge_remote_store PUBLIC scanforge_store scanforge_rpc)
 
 add_library(scanforge_client_flags STATIC rpc/client_flags.cc)
-target_link_libraries(scanforge_client_flags PUBLIC scanforge_rpc absl::flags)
+target_link_libraries(scanforge_client_flags PUBLIC scanforge_rpc scanforge_cli)
 
 add_library(scanforge_health_server STATIC rpc/health_server.cc)
 target_link_libraries(scanforge_health_server PUBLIC gRPC::grpc++ gRPC::grpc++_reflection
@@ -54,3 +57,19 @@ target_link_libraries(scanforge_survey PUBLIC scanforge_store scanforge_proto Ei
 
 add_library(scanforge_json STATIC util/json.cc)
 target_link_libraries(scanforge_json PUBLIC protobuf::libprotobuf)
+
+# The service interface: a service's definition, its jobs' context, the registry.
+add_library(scanforge_jobs STATIC jobs/job_context.cc jobs/service_registry.cc)
+target_link_libraries(scanforge_jobs PUBLIC scanforge_store scanforge_proto absl::synchronization)
+
+# What every command line shares: per-command flag sets (params flags from the .proto), the
+# offline data directory, terminal progress.
+add_library(scanforge_cli STATIC
+  cli/command_errors.cc
+  cli/flag_set.cc
+  cli/local_store_session.cc
+  cli/params_flags.cc
+  cli/standard_flags.cc
+  cli/terminal.cc
+)
+target_link_libraries(scanforge_cli PUBLIC scanforge_store scanforge_proto scanforge_util)

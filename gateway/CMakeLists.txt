@@ -9,8 +9,9 @@ add_library(scanforge_gateway STATIC
   worker_service.cc
 )
 target_link_libraries(scanforge_gateway PUBLIC
-  scanforge_store scanforge_rpc spdlog::spdlog gRPC::grpc++_reflection
-  absl::flat_hash_map absl::flags)
+  scanforge_store scanforge_rpc scanforge_cli spdlog::spdlog gRPC::grpc++_reflection
+  absl::flat_hash_map)
 
 add_executable(scanforge-gateway main.cc)
-target_link_libraries(scanforge-gateway PRIVATE scanforge_gateway absl::flags)
+# Links the services' list only for the job kinds they define (the gateway runs none of them).
+target_link_libraries(scanforge-gateway PRIVATE scanforge_gateway scanforge_services)

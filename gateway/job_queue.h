@@ -35,6 +35,8 @@ struct JobQueueOptions {
   int64_t backoff_max_ms = 60'000;
   // Events a Watch may fall behind before it is ended.
   size_t watch_backlog = 10'000;
+  // The job kinds this build defines (empty: no list).
+  std::vector<std::string> known_kinds;
 };
 
 // The durable job queue: at-least-once delivery with leases, priorities, dependencies, retries

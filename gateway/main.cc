@@ -1,28 +1,37 @@
 // scanforge-gateway: the public endpoint, job queue and RocksDB store.
-#include "absl/flags/flag.h"
 #include "absl/strings/str_cat.h"
+#include "common/cli/flag_set.h"
 #include "common/util/atomic_file.h"
-#include "common/util/flags.h"
 #include "common/util/signals.h"
 #include "gateway/gateway_flags.h"
+#include "services/all_services.h"
 #include "spdlog/spdlog.h"
-
-ABSL_FLAG(std::string, port_file, "",
-          "Write the port served on to this file once listening (for scripts and tests).");
 
 int main(int argc, char** argv) {
   scanforge::BlockTerminationSignals();
-  scanforge::ParseFlags(argc, argv,
-                        "scanforge-gateway: job queue, store and public API of scanforge.\n"
-                        "Usage: scanforge-gateway --tokens_file=FILE [--data_dir=DIR] ...",
-                        {"gateway/main.cc", "gateway/gateway_flags.cc"});
-  absl::StatusOr<std::unique_ptr<scanforge::Gateway>> gateway =
-      scanforge::Gateway::Start(scanforge::GatewayOptionsFromFlags());
+  scanforge::GatewayOptions options;
+  std::string port_file;
+  scanforge::cli::FlagSet flags(
+      {.name = "scanforge-gateway",
+       .summary = "job queue, store and public API of scanforge.",
+       .usage = "--tokens_file=FILE [--data_dir=DIR] [--listen=HOST:PORT] [flags]",
+       .example = "scanforge-gateway --tokens_file=/etc/scanforge/tokens --data_dir=/var/lib/sf"});
+  scanforge::AddGatewayFlags(flags, &options);
+  flags.Add("port_file", &port_file,
+            "Write the port served on to this file once listening (for scripts and tests).");
+  const scanforge::cli::ParsedCommandLine line = flags.Parse(argc, argv);
+  if (line.done()) return line.exit_code();
+  if (!line.args().empty()) {
+    spdlog::critical("scanforge-gateway takes no arguments (got '{}')", line.args()[0]);
+    return 2;
+  }
+  options.queue.known_kinds = scanforge::AllServices().kinds();
+  absl::StatusOr<std::unique_ptr<scanforge::Gateway>> gateway = scanforge::Gateway::Start(options);
   if (!gateway.ok()) {
     spdlog::critical("gateway: {}", gateway.status().ToString());
     return 1;
   }
-  if (const std::string port_file = absl::GetFlag(FLAGS_port_file); !port_file.empty()) {
+  if (!port_file.empty()) {
     absl::Status written =
         scanforge::WriteFileAtomically(port_file, absl::StrCat((*gateway)->port(), "\n"), 0644);
     if (!written.ok()) {

@@ -1,15 +1,8 @@
-# One library with every scanforge .proto, messages and gRPC stubs.
-set(PROTO_FILES
-  scanforge/v1/common.proto
-  scanforge/v1/jobs.proto
-  scanforge/v1/data.proto
-  scanforge/v1/worker.proto
-  scanforge/v1/store.proto
-  scanforge/v1/checksum.proto
-  scanforge/v1/survey.proto
-  scanforge/v1/ground.proto
-  grpc/health/v1/health.proto
-)
+# One library with every scanforge .proto, messages and gRPC stubs: a service's new .proto in
+# scanforge/v1/ is picked up without an edit here.
+file(GLOB SCANFORGE_PROTOS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/scanforge/v1/*.proto)
+set(PROTO_FILES ${SCANFORGE_PROTOS} grpc/health/v1/health.proto)
 set(PROTO_OUT ${CMAKE_BINARY_DIR}/proto_gen)
 file(MAKE_DIRECTORY ${PROTO_OUT})
 

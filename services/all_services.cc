@@ -1,15 +1,29 @@
 #include "services/all_services.h"
 
-#include "services/checksum/checksum_service.h"
-#include "services/ground/job/ground_service.h"
-#include "services/ingest/ingest_service.h"
+#include <cstdio>
+#include <cstdlib>
+
+#include "services/checksum/adapter/checksum_service.h"
+#include "services/ground/adapter/ground_service.h"
+#include "services/ingest/adapter/ingest_service.h"
 
 namespace scanforge {
 
-absl::Status RegisterAllServices(ServiceRegistry& registry) {
-  if (absl::Status s = RegisterChecksumService(registry); !s.ok()) return s;
-  if (absl::Status s = RegisterIngestService(registry); !s.ok()) return s;
-  return RegisterGroundService(registry);
+const ServiceRegistry& AllServices() {
+  static const ServiceRegistry* registry = [] {
+    absl::StatusOr<ServiceRegistry> created = ServiceRegistry::Create({
+        ChecksumService(),
+        IngestService(),
+        GroundService(),
+    });
+    if (!created.ok()) {
+      // Two services claiming one name or kind is a bug of this build, not of its input.
+      std::fprintf(stderr, "scanforge: %s\n", created.status().ToString().c_str());
+      std::abort();
+    }
+    return new ServiceRegistry(*std::move(created));
+  }();
+  return *registry;
 }
 
 }  // namespace scanforge

@@ -11,8 +11,8 @@
 #include "absl/synchronization/notification.h"
 #include "absl/time/time.h"
 #include "common/jobs/job_broker.h"
+#include "common/jobs/service_registry.h"
 #include "common/store/store.h"
-#include "worker/service_registry.h"
 
 namespace scanforge {
 

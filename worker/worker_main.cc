@@ -2,55 +2,58 @@
 
 #include <unistd.h>
 
-#include "absl/flags/flag.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
-#include "absl/strings/str_split.h"
+#include "common/cli/flag_set.h"
 #include "common/rpc/client_flags.h"
 #include "common/rpc/health_server.h"
 #include "common/store/remote_store.h"
-#include "common/util/flags.h"
 #include "common/util/signals.h"
 #include "spdlog/spdlog.h"
 #include "worker/grpc_job_broker.h"
 #include "worker/worker.h"
 
-ABSL_FLAG(std::string, services, "", "Comma-separated services to host (default: all).");
-ABSL_FLAG(int32_t, concurrency, 1, "Jobs run at once.");
-ABSL_FLAG(std::string, worker_id, "", "Name in leases and logs (default: host:pid).");
-ABSL_FLAG(std::string, health_listen, "",
-          "Serve grpc.health.v1 and reflection on this address (e.g. 0.0.0.0:50052).");
-ABSL_FLAG(int64_t, heartbeat_ms, 1000, "Interval between heartbeats of a running job.");
-ABSL_FLAG(int64_t, lease_wait_ms, 5000, "Long-poll wait of each lease call.");
-ABSL_FLAG(int64_t, shutdown_grace_ms, 30'000,
-          "On SIGTERM, time running jobs get to finish before their leases are released.");
-
 namespace scanforge {
 
 int RunWorkerMain(int argc, char** argv, const ServiceRegistry& registry) {
   BlockTerminationSignals();
-  ParseFlags(argc, argv,
-             absl::StrCat("scanforge-worker: runs scanforge jobs leased from a gateway.\n"
-                          "Services: ",
-                          absl::StrJoin(registry.services(), ", "),
-                          "\nUsage: scanforge-worker --gateway=HOST:PORT --token_file=FILE "
-                          "[--services=a,b] [--concurrency=N]"),
-             {"worker/worker_main.cc", "rpc/client_flags.cc"});
-
+  ConnectionFlags connection;
   std::vector<std::string> services;
-  if (const std::string list = absl::GetFlag(FLAGS_services); !list.empty()) {
-    services = absl::StrSplit(list, ',', absl::SkipEmpty());
-  }
+  int32_t concurrency = 1;
+  std::string worker_id;
+  std::string health_listen;
+  int64_t heartbeat_ms = 1000;
+  int64_t lease_wait_ms = 5000;
+  int64_t shutdown_grace_ms = 30'000;
+  cli::FlagSet flags(
+      {.name = "scanforge-worker",
+       .summary = "runs scanforge jobs leased from a gateway.",
+       .usage = "--gateway=HOST:PORT --token_file=FILE [--services=a,b] [--concurrency=N]",
+       .details = absl::StrCat("Services: ", absl::StrJoin(registry.service_names(), ", "), "."),
+       .example = "scanforge-worker --gateway=gateway:50051 --token_file=/run/secrets/worker"});
+  flags.Add("services", &services, "Services to host (default: all of them).");
+  flags.Add("concurrency", &concurrency, "Jobs run at once.");
+  flags.Add("worker_id", &worker_id, "Name in leases and logs (default: host:pid).");
+  flags.Add("health_listen", &health_listen,
+            "Serve grpc.health.v1 and reflection on this address (e.g. 0.0.0.0:50052).");
+  flags.Add("heartbeat_ms", &heartbeat_ms, "Interval between heartbeats of a running job.");
+  flags.Add("lease_wait_ms", &lease_wait_ms, "Long-poll wait of each lease call.");
+  flags.Add("shutdown_grace_ms", &shutdown_grace_ms,
+            "On SIGTERM, time running jobs get to finish before their leases are released.");
+  AddConnectionFlags(flags, &connection);
+  const cli::ParsedCommandLine line = flags.Parse(argc, argv);
+  if (line.done()) return line.exit_code();
+
   absl::StatusOr<std::vector<std::string>> kinds = registry.KindsOf(services);
   if (!kinds.ok()) {
     spdlog::critical("{}", kinds.status().ToString());
     return 2;
   }
-  if (absl::GetFlag(FLAGS_concurrency) < 1) {
+  if (concurrency < 1) {
     spdlog::critical("--concurrency: at least 1");
     return 2;
   }
-  absl::StatusOr<ChannelOptions> channel_options = ChannelOptionsFromFlags();
+  absl::StatusOr<ChannelOptions> channel_options = ChannelOptionsFrom(connection);
   if (!channel_options.ok()) {
     spdlog::critical("{}", channel_options.status().ToString());
     return 2;
@@ -63,8 +66,8 @@ int RunWorkerMain(int argc, char** argv, const ServiceRegistry& registry) {
   }
 
   std::unique_ptr<grpc::Server> health;
-  if (const std::string listen = absl::GetFlag(FLAGS_health_listen); !listen.empty()) {
-    absl::StatusOr<std::unique_ptr<grpc::Server>> server = StartHealthServer(listen);
+  if (!health_listen.empty()) {
+    absl::StatusOr<std::unique_ptr<grpc::Server>> server = StartHealthServer(health_listen);
     if (!server.ok()) {
       spdlog::critical("{}", server.status().ToString());
       return 2;
@@ -73,16 +76,16 @@ int RunWorkerMain(int argc, char** argv, const ServiceRegistry& registry) {
   }
 
   WorkerOptions options;
-  options.worker_id = absl::GetFlag(FLAGS_worker_id);
+  options.worker_id = worker_id;
   if (options.worker_id.empty()) {
     char host[256] = {};
     gethostname(host, sizeof(host) - 1);
     options.worker_id = absl::StrCat(host, ":", getpid());
   }
   options.kinds = *kinds;
-  options.concurrency = absl::GetFlag(FLAGS_concurrency);
-  options.heartbeat_interval = absl::Milliseconds(absl::GetFlag(FLAGS_heartbeat_ms));
-  options.lease_wait = absl::Milliseconds(absl::GetFlag(FLAGS_lease_wait_ms));
+  options.concurrency = concurrency;
+  options.heartbeat_interval = absl::Milliseconds(heartbeat_ms);
+  options.lease_wait = absl::Milliseconds(lease_wait_ms);
 
   GrpcJobBroker broker(*std::move(broker_channel));
   RemoteStore store(*std::move(store_channel));
@@ -92,9 +95,8 @@ int RunWorkerMain(int argc, char** argv, const ServiceRegistry& registry) {
                absl::StrJoin(*kinds, ","), options.concurrency, channel_options->target);
 
   WaitForTerminationSignal();
-  spdlog::info("worker {}: stopping (grace {} ms)", options.worker_id,
-               absl::GetFlag(FLAGS_shutdown_grace_ms));
-  worker.Stop(absl::Milliseconds(absl::GetFlag(FLAGS_shutdown_grace_ms)));
+  spdlog::info("worker {}: stopping (grace {} ms)", options.worker_id, shutdown_grace_ms);
+  worker.Stop(absl::Milliseconds(shutdown_grace_ms));
   if (health != nullptr) health->Shutdown();
   return 0;
 }

@@ -1,7 +1,7 @@
 #ifndef SCANFORGE_WORKER_WORKER_MAIN_H_
 #define SCANFORGE_WORKER_WORKER_MAIN_H_
 
-#include "worker/service_registry.h"
+#include "common/jobs/service_registry.h"
 
 namespace scanforge {
 

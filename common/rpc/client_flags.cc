@@ -2,24 +2,26 @@
 
 #include <cstdlib>
 
-#include "absl/flags/flag.h"
 #include "absl/strings/ascii.h"
 #include "common/util/file.h"
 
-ABSL_FLAG(std::string, gateway, "localhost:50051", "Address of the scanforge gateway.");
-ABSL_FLAG(std::string, token, "", "Bearer token (default: $SCANFORGE_TOKEN).");
-ABSL_FLAG(std::string, token_file, "", "File holding the bearer token.");
-ABSL_FLAG(std::string, tls_ca, "", "PEM CA certificate; set to connect over TLS.");
-
 namespace scanforge {
 
-absl::StatusOr<ChannelOptions> ChannelOptionsFromFlags() {
+void AddConnectionFlags(cli::FlagSet& flags, ConnectionFlags* connection) {
+  flags.Group("Connection");
+  flags.Add("gateway", &connection->gateway, "Address of the scanforge gateway.");
+  flags.Add("token", &connection->token, "Bearer token (default: $SCANFORGE_TOKEN).");
+  flags.Add("token_file", &connection->token_file, "File holding the bearer token.");
+  flags.Add("tls_ca", &connection->tls_ca, "PEM CA certificate; set to connect over TLS.");
+}
+
+absl::StatusOr<ChannelOptions> ChannelOptionsFrom(const ConnectionFlags& connection) {
   ChannelOptions options;
-  options.target = absl::GetFlag(FLAGS_gateway);
-  options.tls_ca_file = absl::GetFlag(FLAGS_tls_ca);
-  options.token = absl::GetFlag(FLAGS_token);
-  if (const std::string file = absl::GetFlag(FLAGS_token_file); !file.empty()) {
-    absl::StatusOr<std::string> token = ReadFileToString(file, "token");
+  options.target = connection.gateway;
+  options.tls_ca_file = connection.tls_ca;
+  options.token = connection.token;
+  if (!connection.token_file.empty()) {
+    absl::StatusOr<std::string> token = ReadFileToString(connection.token_file, "token");
     if (!token.ok()) return token.status();
     options.token = std::string(absl::StripAsciiWhitespace(*token));
   }

@@ -26,4 +26,4 @@ set_source_files_properties(normal_filter.cc PROPERTIES COMPILE_OPTIONS
 add_subdirectory(raster)
 add_subdirectory(fill)
 add_subdirectory(analysis)
-add_subdirectory(job)
+add_subdirectory(adapter)

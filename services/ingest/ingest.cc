@@ -1,5 +1,7 @@
 #include "services/ingest/ingest.h"
 
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <thread>
 
@@ -49,6 +51,28 @@ absl::Status PipeScan(PointReader& reader, SurveyWriter& writer, size_t block_po
 }
 
 }  // namespace
+
+absl::StatusOr<IngestOptions> IngestOptionsFromParams(const v1::IngestParams& params,
+                                                      OriginTable origins) {
+  if (params.tile_size() < 0 || params.tile_size() > 1000 ||
+      (params.tile_size() > 0 && params.tile_size() < 0.5)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("tile_size: ", params.tile_size(), " m; 0 (10 m) or 0.5 to 1000 m"));
+  }
+  IngestOptions options;
+  options.name = params.name();
+  if (params.tile_size() > 0) options.tiling.tile_size = params.tile_size();
+  options.origins = std::move(origins);
+  return options;
+}
+
+absl::StatusOr<std::string> LocalFileContentId(const std::string& path, absl::string_view field) {
+  struct stat st;
+  if (stat(path.c_str(), &st) != 0) {
+    return absl::NotFoundError(absl::StrCat(field, ": no file ", path));
+  }
+  return absl::StrCat(path, " ", st.st_size, " ", st.st_mtime);
+}
 
 std::string SurveyIdFor(absl::Span<const std::string> content_ids, const IngestOptions& options) {
   Sha256 hash;

@@ -9,6 +9,7 @@
 #include "absl/types/span.h"
 #include "common/store/store.h"
 #include "common/survey/survey_writer.h"
+#include "scanforge/v1/ingest.pb.h"
 #include "scanforge/v1/survey.pb.h"
 #include "services/ingest/origins.h"
 
@@ -47,6 +48,15 @@ absl::StatusOr<IngestOutcome> IngestFiles(Store* store, const Fence& fence,
                                           absl::Span<const IngestInput> inputs,
                                           const IngestOptions& options,
                                           const IngestMonitor& monitor);
+
+// The options of `params` (name, tiling) with the scanner positions already loaded;
+// INVALID_ARGUMENT naming the field for a value out of range.
+absl::StatusOr<IngestOptions> IngestOptionsFromParams(const v1::IngestParams& params,
+                                                      OriginTable origins);
+
+// What identifies a local file's contents for SurveyIdFor without reading it: path, size and
+// modification time. NOT_FOUND naming `field` and the path if there is no such file.
+absl::StatusOr<std::string> LocalFileContentId(const std::string& path, absl::string_view field);
 
 // The survey id of an ingest, from what identifies its inputs' contents (digests, or path, size
 // and mtime) and the tiling: ingesting the same files again gives the same survey.

@@ -2,7 +2,7 @@
 // and checked against the report and the true floor; and the bad surveys the issue names (no
 // origins, every virtual point rejected, no seed reachable) fail naming the stations and leave
 // no files behind.
-#include "services/ground/job/ground_job.h"
+#include "services/ground/adapter/ground_job.h"
 
 #include <google/protobuf/util/json_util.h>
 

@@ -46,10 +46,13 @@ absl::Status RunFail(JobContext& context) {
 }  // namespace scanforge
 
 int main(int argc, char** argv) {
-  scanforge::ServiceRegistry registry;
-  if (!registry.Register("test", "test.steps", scanforge::RunSteps).ok() ||
-      !registry.Register("test", "test.fail", scanforge::RunFail).ok()) {
-    return 2;
-  }
-  return scanforge::RunWorkerMain(argc, argv, registry);
+  const google::protobuf::Descriptor* params = google::protobuf::Struct::descriptor();
+  absl::StatusOr<scanforge::ServiceRegistry> registry = scanforge::ServiceRegistry::Create(
+      {{.name = "test",
+        .summary = "test-only job kinds",
+        .kinds = {{.kind = "test.steps", .params = params, .run = scanforge::RunSteps},
+                  {.kind = "test.fail", .params = params, .run = scanforge::RunFail}},
+        .command = std::nullopt}});
+  if (!registry.ok()) return 2;
+  return scanforge::RunWorkerMain(argc, argv, *registry);
 }

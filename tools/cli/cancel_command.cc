@@ -2,8 +2,9 @@
 #include <cstdio>
 #include <memory>
 
+#include "common/cli/command_errors.h"
+#include "common/cli/flag_set.h"
 #include "scanforge/v1/jobs.grpc.pb.h"
-#include "tools/cli/command.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/connection.h"
 #include "tools/cli/job_format.h"
@@ -22,14 +23,17 @@ std::string StateAfterCancel(const v1::Job& job) {
 }  // namespace
 
 int RunCancelCommand(int argc, char** argv) {
-  const std::vector<std::string> ids =
-      ParseCommandLine(argc, argv,
-                       {.name = kCommand,
-                        .summary = "cancels jobs and prints `<job_id>\\t<state>` for each.",
-                        .usage = "JOB_ID...",
-                        .flag_files = {"tools/cli/cancel_command.cc", "rpc/client_flags.cc"}});
+  ConnectionFlags connection_flags;
+  FlagSet flags({.name = "scanforge cancel",
+                 .summary = "cancels jobs and prints `<job_id>\\t<state>` for each.",
+                 .usage = "JOB_ID...",
+                 .example = "scanforge cancel j0001 j0002"});
+  AddConnectionFlags(flags, &connection_flags);
+  const ParsedCommandLine line = flags.Parse(argc, argv);
+  if (line.done()) return line.exit_code();
+  const std::vector<std::string>& ids = line.args();
   if (ids.empty()) return UsageError(kCommand, "no job ids given");
-  absl::StatusOr<Connection> connection = Connection::FromFlags();
+  absl::StatusOr<Connection> connection = Connection::FromFlags(connection_flags);
   if (!connection.ok()) return Fail(kCommand, connection.status());
   std::unique_ptr<v1::JobService::Stub> stub = v1::JobService::NewStub(connection->channel());
   int exit_code = 0;

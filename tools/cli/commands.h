@@ -3,9 +3,10 @@
 
 namespace scanforge::cli {
 
-// The commands of `scanforge`, one per <name>_command.cc. Each takes the arguments after the
-// command name, with argv[0] = "scanforge <name>", and returns the exit code: 0 done, 1 failed,
-// 2 usage error.
+// The client and server commands of `scanforge`, one per <name>_command.cc; the services' own
+// commands come from their definitions (services/all_services.h). Each takes the arguments after
+// the command name, with argv[0] = "scanforge <name>", and returns the exit code: 0 done,
+// 1 failed, 2 usage error.
 int RunServeCommand(int argc, char** argv);
 int RunUploadCommand(int argc, char** argv);
 int RunSubmitCommand(int argc, char** argv);
@@ -14,8 +15,6 @@ int RunWatchCommand(int argc, char** argv);
 int RunFetchCommand(int argc, char** argv);
 int RunCancelCommand(int argc, char** argv);
 int RunHealthCommand(int argc, char** argv);
-int RunIngestCommand(int argc, char** argv);
-int RunGroundCommand(int argc, char** argv);
 int RunExportCommand(int argc, char** argv);
 
 }  // namespace scanforge::cli

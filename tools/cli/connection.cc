@@ -13,8 +13,8 @@ constexpr std::chrono::seconds kUnaryDeadline(30);
 
 }  // namespace
 
-absl::StatusOr<Connection> Connection::FromFlags() {
-  absl::StatusOr<ChannelOptions> options = ChannelOptionsFromFlags();
+absl::StatusOr<Connection> Connection::FromFlags(const ConnectionFlags& flags) {
+  absl::StatusOr<ChannelOptions> options = ChannelOptionsFrom(flags);
   if (!options.ok()) return options.status();
   return Open(*options);
 }

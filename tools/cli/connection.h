@@ -11,6 +11,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "common/rpc/channel.h"
+#include "common/rpc/client_flags.h"
 
 namespace scanforge::cli {
 
@@ -19,7 +20,7 @@ namespace scanforge::cli {
 class Connection {
  public:
   // The gateway and token named by --gateway, --token, --token_file, --tls_ca, $SCANFORGE_TOKEN.
-  static absl::StatusOr<Connection> FromFlags();
+  static absl::StatusOr<Connection> FromFlags(const ConnectionFlags& flags);
   static absl::StatusOr<Connection> Open(const ChannelOptions& options);
 
   const std::shared_ptr<grpc::Channel>& channel() const { return channel_.channel(); }

@@ -3,18 +3,15 @@
 #include <filesystem>
 #include <memory>
 
-#include "absl/flags/flag.h"
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
+#include "common/cli/command_errors.h"
+#include "common/cli/flag_set.h"
 #include "scanforge/v1/jobs.grpc.pb.h"
 #include "tools/cli/blob_download.h"
-#include "tools/cli/command.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/connection.h"
-#include "tools/cli/job_flags.h"
 #include "tools/cli/job_format.h"
-
-ABSL_FLAG(std::string, blob, "", "Download this one blob instead of a job's results.");
 
 namespace scanforge::cli {
 namespace {
@@ -72,21 +69,24 @@ int FetchResults(const Connection& connection, const std::string& job_id, const 
 }  // namespace
 
 int RunFetchCommand(int argc, char** argv) {
-  const std::vector<std::string> args = ParseCommandLine(
-      argc, argv,
-      {.name = kCommand,
-       .summary = "downloads a job's results, or one blob, verifying size and sha256.",
-       .usage = "JOB_ID --out=DIR\n       scanforge fetch --blob=BLOB_ID --out=FILE\n\n"
-                "Prints the path of each file written.",
-       .flag_files = {"tools/cli/fetch_command.cc", "tools/cli/job_flags.cc",
-                      "rpc/client_flags.cc"}});
-  const std::string out = absl::GetFlag(FLAGS_out);
-  const std::string blob = absl::GetFlag(FLAGS_blob);
+  ConnectionFlags connection_flags;
+  std::string out, blob;
+  FlagSet flags({.name = "scanforge fetch",
+                 .summary = "downloads a job's results, or one blob, verifying size and sha256.",
+                 .usage = "JOB_ID --out=DIR | --blob=BLOB_ID --out=FILE",
+                 .details = "Prints the path of each file written.",
+                 .example = "scanforge fetch j0001 --out=deliverables/"});
+  flags.Add("out", &out, "Directory (created if missing) for a job's results; a file for --blob.");
+  flags.Add("blob", &blob, "Download this one blob instead of a job's results.");
+  AddConnectionFlags(flags, &connection_flags);
+  const ParsedCommandLine line = flags.Parse(argc, argv);
+  if (line.done()) return line.exit_code();
+  const std::vector<std::string>& args = line.args();
   if (out.empty()) return UsageError(kCommand, "--out is required");
   if (blob.empty() && args.size() != 1) return UsageError(kCommand, "one job id, or --blob");
   if (!blob.empty() && !args.empty()) return UsageError(kCommand, "--blob takes no job id");
 
-  absl::StatusOr<Connection> connection = Connection::FromFlags();
+  absl::StatusOr<Connection> connection = Connection::FromFlags(connection_flags);
   if (!connection.ok()) return Fail(kCommand, connection.status());
   if (blob.empty()) return FetchResults(*connection, args[0], out);
   absl::StatusOr<v1::BlobInfo> info = DownloadBlob(*connection, blob, out);

@@ -3,15 +3,12 @@
 #include <cstdio>
 #include <memory>
 
-#include "absl/flags/flag.h"
+#include "common/cli/command_errors.h"
+#include "common/cli/flag_set.h"
 #include "common/rpc/client_flags.h"
 #include "grpc/health/v1/health.grpc.pb.h"
-#include "tools/cli/command.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/connection.h"
-
-ABSL_FLAG(std::string, service, "",
-          "Service to check (e.g. scanforge.v1.JobService); empty: the whole server.");
 
 namespace scanforge::cli {
 namespace {
@@ -21,15 +18,23 @@ constexpr char kCommand[] = "health";
 }  // namespace
 
 int RunHealthCommand(int argc, char** argv) {
-  const std::vector<std::string> args = ParseCommandLine(
-      argc, argv,
-      {.name = kCommand,
-       .summary = "checks that a server is serving; exits 0 only when it is.",
-       .usage = "[--gateway=HOST:PORT] [--service=NAME]\n\nPrints SERVING, NOT_SERVING, "
-                "SERVICE_UNKNOWN or UNKNOWN.",
-       .flag_files = {"tools/cli/health_command.cc", "rpc/client_flags.cc"}});
-  if (!args.empty()) return UsageError(kCommand, "takes no arguments");
-  absl::StatusOr<ChannelOptions> options = ChannelOptionsFromFlags();
+  ConnectionFlags connection_flags;
+  std::string service;
+  FlagSet flags({.name = "scanforge health",
+                 .summary = "checks that a server is serving; exits 0 only when it is.",
+                 .usage = "[--gateway=HOST:PORT] [--service=NAME]",
+                 .details = "Prints SERVING, NOT_SERVING, SERVICE_UNKNOWN or UNKNOWN. The gateway "
+                            "also answers for scanforge.kind.<kind>: SERVING while a worker "
+                            "serves that job kind.",
+                 .example = "scanforge health --service=scanforge.kind.ground"});
+
+  flags.Add("service", &service,
+            "Service to check (e.g. scanforge.v1.JobService); empty: the whole server.");
+  AddConnectionFlags(flags, &connection_flags);
+  const ParsedCommandLine line = flags.Parse(argc, argv);
+  if (line.done()) return line.exit_code();
+  if (!line.args().empty()) return UsageError(kCommand, "takes no arguments");
+  absl::StatusOr<ChannelOptions> options = ChannelOptionsFrom(connection_flags);
   if (!options.ok()) return Fail(kCommand, options.status());
   options->token.clear();
   absl::StatusOr<Connection> connection = Connection::Open(*options);
@@ -40,7 +45,7 @@ int RunHealthCommand(int argc, char** argv) {
   grpc::ClientContext context;
   connection->PrepareUnary(&context);
   grpc::health::v1::HealthCheckRequest request;
-  request.set_service(absl::GetFlag(FLAGS_service));
+  request.set_service(service);
   grpc::health::v1::HealthCheckResponse response;
   const absl::Status status = connection->Check(stub->Check(&context, request, &response));
   // gRPC's health service answers NOT_FOUND for a service it does not know.

@@ -11,10 +11,10 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/synchronization/mutex.h"
+#include "common/cli/command_errors.h"
+#include "common/cli/terminal.h"
 #include "scanforge/v1/jobs.grpc.pb.h"
-#include "tools/cli/command.h"
 #include "tools/cli/job_format.h"
-#include "tools/cli/terminal.h"
 
 namespace scanforge::cli {
 namespace {

@@ -2,22 +2,17 @@
 #include <cstdio>
 #include <memory>
 
-#include "absl/flags/flag.h"
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
 #include "absl/time/clock.h"
+#include "common/cli/command_errors.h"
+#include "common/cli/flag_set.h"
 #include "scanforge/v1/jobs.grpc.pb.h"
-#include "tools/cli/command.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/connection.h"
-#include "tools/cli/job_flags.h"
 #include "tools/cli/job_format.h"
 #include "tools/cli/table.h"
-
-ABSL_FLAG(std::string, state, "",
-          "Only jobs in these states, comma-separated (e.g. QUEUED,RUNNING).");
-ABSL_FLAG(int32_t, limit, 50, "List at most this many jobs; 0: all.");
 
 namespace scanforge::cli {
 namespace {
@@ -93,25 +88,31 @@ int ListJobs(const Connection& connection, v1::ListJobsRequest request, int limi
 }  // namespace
 
 int RunJobsCommand(int argc, char** argv) {
-  const std::vector<std::string> args =
-      ParseCommandLine(argc, argv,
-                       {.name = kCommand,
-                        .summary = "lists jobs, newest first, or shows one job as JSON.",
-                        .usage = "[--state=S,...] [--kind=KIND] [--survey=ID] [--limit=N]\n"
-                                 "       scanforge jobs JOB_ID",
-                        .flag_files = {"tools/cli/jobs_command.cc", "tools/cli/job_flags.cc",
-                                       "rpc/client_flags.cc"}});
+  ConnectionFlags connection_flags;
+  std::string state, kind, survey;
+  int32_t limit = 50;
+  FlagSet flags({.name = "scanforge jobs",
+                 .summary = "lists jobs, newest first, or shows one job as JSON.",
+                 .usage = "[--state=S,...] [--kind=KIND] [--survey=ID] [--limit=N] | JOB_ID",
+                 .example = "scanforge jobs --state=QUEUED,RUNNING"});
+  flags.Add("state", &state, "Only jobs in these states, comma-separated (e.g. QUEUED,RUNNING).");
+  flags.Add("kind", &kind, "Only jobs of this kind.");
+  flags.Add("survey", &survey, "Only jobs of this survey.");
+  flags.Add("limit", &limit, "List at most this many jobs; 0: all.");
+  AddConnectionFlags(flags, &connection_flags);
+  const ParsedCommandLine line = flags.Parse(argc, argv);
+  if (line.done()) return line.exit_code();
+  const std::vector<std::string>& args = line.args();
   if (args.size() > 1) return UsageError(kCommand, "at most one job id");
-  const int limit = absl::GetFlag(FLAGS_limit);
   if (limit < 0) return UsageError(kCommand, "--limit: 0 or more");
   v1::ListJobsRequest request;
-  absl::StatusOr<std::vector<v1::JobState>> states = ParseStates(absl::GetFlag(FLAGS_state));
+  absl::StatusOr<std::vector<v1::JobState>> states = ParseStates(state);
   if (!states.ok()) return UsageError(kCommand, states.status().message());
   for (v1::JobState state : *states) request.add_states(state);
-  request.set_kind(absl::GetFlag(FLAGS_kind));
-  request.set_survey_id(absl::GetFlag(FLAGS_survey));
+  request.set_kind(kind);
+  request.set_survey_id(survey);
 
-  absl::StatusOr<Connection> connection = Connection::FromFlags();
+  absl::StatusOr<Connection> connection = Connection::FromFlags(connection_flags);
   if (!connection.ok()) return Fail(kCommand, connection.status());
   if (args.size() == 1) return ShowJob(*connection, args[0]);
   return ListJobs(*connection, std::move(request), limit);

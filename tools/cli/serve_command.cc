@@ -5,11 +5,10 @@
 #include <memory>
 #include <optional>
 
-#include "absl/flags/declare.h"
-#include "absl/flags/flag.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
-#include "absl/strings/str_split.h"
+#include "common/cli/command_errors.h"
+#include "common/cli/flag_set.h"
 #include "common/util/atomic_file.h"
 #include "common/util/signals.h"
 #include "gateway/gateway.h"
@@ -17,19 +16,9 @@
 #include "gateway/local_job_broker.h"
 #include "services/all_services.h"
 #include "spdlog/spdlog.h"
-#include "tools/cli/command.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/serve_tokens.h"
 #include "worker/worker.h"
-
-ABSL_FLAG(int32_t, workers, 2,
-          "Jobs run at once by in-process workers; 0: none, jobs wait for external workers.");
-ABSL_FLAG(std::string, serve_services, "",
-          "Comma-separated services the in-process workers host (default: all).");
-ABSL_FLAG(std::string, port_file, "",
-          "Write the port served on to this file once ready (for scripts and tests).");
-
-ABSL_DECLARE_FLAG(std::string, listen);
 
 namespace scanforge::cli {
 namespace {
@@ -43,33 +32,36 @@ constexpr absl::Duration kShutdownGrace = absl::Seconds(30);
 
 int RunServeCommand(int argc, char** argv) {
   BlockTerminationSignals();
+  GatewayOptions options;
   // A standalone gateway serves the network; the embedded server is for this machine unless
   // --listen says otherwise.
-  absl::SetFlag(&FLAGS_listen, "127.0.0.1:50051");
-  const std::vector<std::string> args = ParseCommandLine(
-      argc, argv,
-      {.name = kCommand,
-       .summary = "runs the gateway, the store and in-process workers in one process.",
-       .usage =
-           "[--data_dir=DIR] [--listen=HOST:PORT] [--workers=N] [--port_file=FILE]\n\n"
-           "Without --tokens_file or --insecure_no_auth, the tokens are DIR/tokens, created on "
-           "first run\nwith one random token per role; clients use the operator's with\n"
-           "--token_file=DIR/operator.token.",
-       .flag_files = {"tools/cli/serve_command.cc", "gateway/gateway_flags.cc"}});
-  if (!args.empty()) return UsageError(kCommand, "takes no arguments");
-  const int workers = absl::GetFlag(FLAGS_workers);
+  options.listen = "127.0.0.1:50051";
+  int32_t workers = 2;
+  std::vector<std::string> services;
+  std::string port_file;
+  FlagSet flags({.name = "scanforge serve",
+                 .summary = "runs the gateway, the store and in-process workers in one process.",
+                 .usage = "[--data_dir=DIR] [--listen=HOST:PORT] [--workers=N] [--port_file=FILE]",
+                 .details =
+                     "Without --tokens_file or --insecure_no_auth, the tokens are DIR/tokens, "
+                     "created on first run\nwith one random token per role; clients use the "
+                     "operator's with\n--token_file=DIR/operator.token.",
+                 .example = "scanforge serve --data_dir=scanforge-data"});
+  flags.Add("workers", &workers,
+            "Jobs run at once by in-process workers; 0: none, jobs wait for external workers.");
+  flags.Add("services", &services, "Services the in-process workers host (default: all).");
+  flags.Add("port_file", &port_file,
+            "Write the port served on to this file once ready (for scripts and tests).");
+  AddGatewayFlags(flags, &options);
+  const ParsedCommandLine line = flags.Parse(argc, argv);
+  if (line.done()) return line.exit_code();
+  if (!line.args().empty()) return UsageError(kCommand, "takes no arguments");
   if (workers < 0) return UsageError(kCommand, "--workers: 0 or more");
 
-  ServiceRegistry registry;
-  if (absl::Status s = RegisterAllServices(registry); !s.ok()) return Fail(kCommand, s);
-  std::vector<std::string> services;
-  if (const std::string list = absl::GetFlag(FLAGS_serve_services); !list.empty()) {
-    services = absl::StrSplit(list, ',', absl::SkipEmpty());
-  }
+  const ServiceRegistry& registry = AllServices();
   absl::StatusOr<std::vector<std::string>> kinds = registry.KindsOf(services);
   if (!kinds.ok()) return UsageError(kCommand, kinds.status().message());
-
-  GatewayOptions options = GatewayOptionsFromFlags();
+  options.queue.known_kinds = registry.kinds();
   if (options.tokens_file.empty() && !options.insecure_no_auth) {
     absl::StatusOr<ServeTokens> tokens = EnsureServeTokens(options.data_dir);
     if (!tokens.ok()) return Fail(kCommand, tokens.status());
@@ -95,7 +87,7 @@ int RunServeCommand(int argc, char** argv) {
     worker->Start();
   }
   // Written once the workers run too, so a script that sees the port finds the server ready.
-  if (const std::string port_file = absl::GetFlag(FLAGS_port_file); !port_file.empty()) {
+  if (!port_file.empty()) {
     if (absl::Status s =
             WriteFileAtomically(port_file, absl::StrCat((*gateway)->port(), "\n"), 0644);
         !s.ok()) {

@@ -7,21 +7,17 @@
 #include <memory>
 #include <optional>
 
-#include "absl/flags/flag.h"
 #include "absl/functional/function_ref.h"
 #include "absl/strings/str_cat.h"
+#include "common/cli/command_errors.h"
+#include "common/cli/flag_set.h"
+#include "common/cli/standard_flags.h"
+#include "common/cli/terminal.h"
+#include "common/util/media_type.h"
 #include "common/util/sha256.h"
 #include "scanforge/v1/data.grpc.pb.h"
-#include "tools/cli/command.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/connection.h"
-#include "tools/cli/job_flags.h"
-#include "tools/cli/media_type.h"
-#include "tools/cli/terminal.h"
-
-ABSL_FLAG(std::string, media_type, "",
-          "Media type of the blobs (default: from the extension, application/octet-stream when "
-          "unknown).");
 
 namespace scanforge::cli {
 namespace {
@@ -75,11 +71,11 @@ class UploadProgress {
   int percent_ = -1;
 };
 
-absl::StatusOr<v1::UploadHeader> DescribeFile(const std::string& path, const std::string& name) {
+absl::StatusOr<v1::UploadHeader> DescribeFile(const std::string& path, const std::string& name,
+                                              const std::string& media_type) {
   v1::UploadHeader header;
   header.set_name(name);
-  header.set_media_type(absl::GetFlag(FLAGS_media_type).empty() ? GuessMediaType(path)
-                                                                : absl::GetFlag(FLAGS_media_type));
+  header.set_media_type(media_type.empty() ? MediaTypeOf(path) : media_type);
   Sha256 hash;
   int64_t size = 0;
   absl::Status read = ReadChunks(path, [&](absl::string_view chunk) {
@@ -94,8 +90,8 @@ absl::StatusOr<v1::UploadHeader> DescribeFile(const std::string& path, const std
 }
 
 absl::StatusOr<v1::BlobInfo> Upload(const Connection& connection, const std::string& path,
-                                    const std::string& name) {
-  absl::StatusOr<v1::UploadHeader> header = DescribeFile(path, name);
+                                    const std::string& name, const std::string& media_type) {
+  absl::StatusOr<v1::UploadHeader> header = DescribeFile(path, name, media_type);
   if (!header.ok()) return header.status();
 
   std::unique_ptr<v1::DataService::Stub> stub = v1::DataService::NewStub(connection.channel());
@@ -135,24 +131,33 @@ absl::StatusOr<v1::BlobInfo> Upload(const Connection& connection, const std::str
 }  // namespace
 
 int RunUploadCommand(int argc, char** argv) {
-  const std::vector<std::string> files = ParseCommandLine(
-      argc, argv,
-      {.name = kCommand,
-       .summary = "uploads files as blobs and prints `<blob_id>\\t<file>` for each.",
-       .usage = "[--name=NAME] [--media_type=TYPE] FILE...",
-       .flag_files = {"tools/cli/upload_command.cc", "tools/cli/job_flags.cc",
-                      "rpc/client_flags.cc"}});
+  ConnectionFlags connection_flags;
+  std::string blob_name, media_type;
+  std::vector<std::string> input;
+  FlagSet flags({.name = "scanforge upload",
+                 .summary = "uploads files as blobs and prints `<blob_id>\\t<file>` for each.",
+                 .usage = "FILE... [--name=NAME] [--media_type=TYPE]",
+                 .example = "scanforge upload scans/*.e57"});
+  AddInputFlag(flags, &input);
+  flags.Add("name", &blob_name,
+            "Name of the stored blob (default: the file's base name), only with one file.");
+  flags.Add("media_type", &media_type,
+            "Media type of the blobs (default: from the extension, application/octet-stream when "
+            "unknown).");
+  AddConnectionFlags(flags, &connection_flags);
+  const ParsedCommandLine line = flags.Parse(argc, argv);
+  if (line.done()) return line.exit_code();
+  const std::vector<std::string> files = InputFiles(line.args(), input);
   if (files.empty()) return UsageError(kCommand, "no files given");
-  if (!absl::GetFlag(FLAGS_name).empty() && files.size() > 1) {
+  if (!blob_name.empty() && files.size() > 1) {
     return UsageError(kCommand, "--name names one file, not several");
   }
-  absl::StatusOr<Connection> connection = Connection::FromFlags();
+  absl::StatusOr<Connection> connection = Connection::FromFlags(connection_flags);
   if (!connection.ok()) return Fail(kCommand, connection.status());
   for (const std::string& file : files) {
-    const std::string name = absl::GetFlag(FLAGS_name).empty()
-                                 ? std::filesystem::path(file).filename().string()
-                                 : absl::GetFlag(FLAGS_name);
-    absl::StatusOr<v1::BlobInfo> info = Upload(*connection, file, name);
+    const std::string name =
+        blob_name.empty() ? std::filesystem::path(file).filename().string() : blob_name;
+    absl::StatusOr<v1::BlobInfo> info = Upload(*connection, file, name, media_type);
     if (!info.ok()) return Fail(kCommand, info.status());
     std::printf("%s\t%s\n", info->id().c_str(), file.c_str());
     std::fflush(stdout);

@@ -4,8 +4,9 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/time/time.h"
+#include "common/cli/command_errors.h"
+#include "common/cli/flag_set.h"
 #include "scanforge/v1/jobs.grpc.pb.h"
-#include "tools/cli/command.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/connection.h"
 #include "tools/cli/job_format.h"
@@ -50,13 +51,18 @@ int WatchAll(const Connection& connection) {
 }  // namespace
 
 int RunWatchCommand(int argc, char** argv) {
-  const std::vector<std::string> ids = ParseCommandLine(
-      argc, argv,
-      {.name = kCommand,
+  ConnectionFlags connection_flags;
+  FlagSet flags(
+      {.name = "scanforge watch",
        .summary = "follows jobs live until they finish; without ids, prints every job event.",
-       .usage = "[JOB_ID...]\n\nWith ids, exits 0 when every job SUCCEEDED, 1 otherwise.",
-       .flag_files = {"tools/cli/watch_command.cc", "rpc/client_flags.cc"}});
-  absl::StatusOr<Connection> connection = Connection::FromFlags();
+       .usage = "[JOB_ID...]",
+       .details = "With ids, exits 0 when every job SUCCEEDED, 1 otherwise.",
+       .example = "scanforge watch j0001"});
+  AddConnectionFlags(flags, &connection_flags);
+  const ParsedCommandLine line = flags.Parse(argc, argv);
+  if (line.done()) return line.exit_code();
+  const std::vector<std::string>& ids = line.args();
+  absl::StatusOr<Connection> connection = Connection::FromFlags(connection_flags);
   if (!connection.ok()) return Fail(kCommand, connection.status());
   if (ids.empty()) return WatchAll(*connection);
   return WatchUntilFinal(*connection, ids, kCommand) ? 0 : kExitFailure;

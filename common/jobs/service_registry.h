@@ -1,0 +1,73 @@
+#ifndef SCANFORGE_COMMON_JOBS_SERVICE_REGISTRY_H_
+#define SCANFORGE_COMMON_JOBS_SERVICE_REGISTRY_H_
+
+#include <google/protobuf/descriptor.h>
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "common/jobs/job_context.h"
+
+namespace scanforge {
+
+// Runs one job. OK completes it with the context's results. An error fails the attempt:
+// INVALID_ARGUMENT, NOT_FOUND, FAILED_PRECONDITION, OUT_OF_RANGE, DATA_LOSS, UNIMPLEMENTED and
+// PERMISSION_DENIED say the input is at fault and end the job; any other code is retried.
+using JobHandler = std::function<absl::Status(JobContext&)>;
+
+// One job kind of a service.
+struct JobKind {
+  std::string kind;  // as submitted: "ground"
+  // Its params message: the one place for each parameter's name, default and doc (see
+  // scanforge/v1/options.proto). The CLI, `submit --params` and the dashboard read it.
+  const google::protobuf::Descriptor* params = nullptr;
+  JobHandler run;
+};
+
+// A service's command of the `scanforge` CLI, run offline on local files or a data directory.
+// `run` takes the arguments after the command name, argv[0] = "scanforge <name>", and returns the
+// exit code (0 done, 1 failed, 2 usage error).
+struct ServiceCommand {
+  std::string name;
+  std::string summary;
+  int (*run)(int argc, char** argv) = nullptr;
+};
+
+// Everything the worker, `scanforge serve`, the CLI and the gateway know of a service.
+struct ServiceDefinition {
+  std::string name;  // as in --services
+  std::string summary;
+  std::vector<JobKind> kinds;
+  std::optional<ServiceCommand> command = std::nullopt;
+};
+
+// The services one binary hosts.
+class ServiceRegistry {
+ public:
+  // INVALID_ARGUMENT if a service name or a job kind appears twice, or a kind has no handler.
+  static absl::StatusOr<ServiceRegistry> Create(std::vector<ServiceDefinition> services);
+
+  // The kinds of `services` (every service when empty); INVALID_ARGUMENT naming an unknown one.
+  absl::StatusOr<std::vector<std::string>> KindsOf(const std::vector<std::string>& services) const;
+  // nullptr for a kind no service runs.
+  const JobKind* FindKind(const std::string& kind) const;
+  const JobHandler* Find(const std::string& kind) const;
+
+  const std::vector<ServiceDefinition>& services() const { return services_; }
+  std::vector<std::string> service_names() const;
+  std::vector<std::string> kinds() const;
+
+ private:
+  std::vector<ServiceDefinition> services_;
+};
+
+// Whether a handler's error may go away on retry.
+bool IsRetryable(const absl::Status& status);
+
+}  // namespace scanforge
+
+#endif  // SCANFORGE_COMMON_JOBS_SERVICE_REGISTRY_H_
