@@ -54,3 +54,4 @@ target_link_libraries(scanforge_survey PUBLIC scanforge_store scanforge_proto Ei
 
 add_library(scanforge_json STATIC util/json.cc)
 target_link_libraries(scanforge_json PUBLIC protobuf::libprotobuf)
+add_subdirectory(raster)

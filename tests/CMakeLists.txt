@@ -42,6 +42,7 @@ add_test(NAME demo COMMAND bash ${CMAKE_SOURCE_DIR}/tools/demo.sh ${CMAKE_BINARY
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/demo-test)
 set_tests_properties(demo PROPERTIES TIMEOUT 300)
 add_subdirectory(formats)
+add_subdirectory(common/raster)
 
 add_executable(survey_test survey/survey_test.cc)
 target_link_libraries(survey_test PRIVATE scanforge_survey GTest::gtest_main)

@@ -32,10 +32,10 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_split.h"
 #include "absl/strings/string_view.h"
+#include "common/raster/grid_file.h"
 #include "services/ground/fill/gap_fill.h"
 #include "services/ground/fill/tiled_gap_fill.h"
 #include "services/ground/height_grid.h"
-#include "services/ground/raster/grid_file.h"
 
 ABSL_FLAG(double, resolution, 0.01, "grid resolution in metres");
 ABSL_FLAG(uint64_t, seed, 7, "seed of the hole layout and the noise");

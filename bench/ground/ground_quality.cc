@@ -8,11 +8,11 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "common/raster/grid_file.h"
 #include "common/store/local_store.h"
 #include "common/survey/survey_reader.h"
 #include "common/survey/survey_writer.h"
 #include "common/util/clock.h"
-#include "services/ground/raster/grid_file.h"
 #include "tools/simulate/labels.h"
 
 namespace scanforge {

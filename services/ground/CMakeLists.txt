@@ -3,7 +3,6 @@
 add_library(scanforge_ground STATIC
   candidate_cache.cc
   candidate_tile.cc
-  color_scale.cc
   cone_volume.cc
   ground_options.cc
   ground_segmentation.cc
@@ -14,7 +13,7 @@ add_library(scanforge_ground STATIC
   voxel_columns.cc
   voxel_downsampler.cc
 )
-target_link_libraries(scanforge_ground PUBLIC scanforge_ground_raster scanforge_proto scanforge_survey scanforge_util
+target_link_libraries(scanforge_ground PUBLIC scanforge_raster scanforge_proto scanforge_survey scanforge_util
   Eigen3::Eigen absl::status absl::statusor absl::strings absl::str_format absl::flat_hash_map
   absl::flat_hash_set absl::synchronization Threads::Threads)
 # The neighbourhood loops of phases 4 and 5 are most of the run time; -O3 vectorises them, and
@@ -23,7 +22,6 @@ target_compile_options(scanforge_ground PRIVATE -O3)
 set_source_files_properties(normal_filter.cc PROPERTIES COMPILE_OPTIONS
   "-fassociative-math;-fno-signed-zeros;-fno-trapping-math")
 
-add_subdirectory(raster)
 add_subdirectory(fill)
 add_subdirectory(analysis)
 add_subdirectory(job)

@@ -9,13 +9,13 @@
 #include "absl/functional/function_ref.h"
 #include "absl/status/statusor.h"
 #include "absl/types/span.h"
+#include "common/raster/grid_file.h"
 #include "common/survey/survey_reader.h"
 #include "services/ground/candidate_cache.h"
 #include "services/ground/cone_volume.h"
 #include "services/ground/ground_options.h"
 #include "services/ground/ground_tiles.h"
 #include "services/ground/height_grid.h"
-#include "services/ground/raster/grid_file.h"
 #include "services/ground/region_grow.h"
 
 namespace scanforge {

@@ -6,7 +6,6 @@ add_executable(ground_simulated_test virtual_points_simulated_test.cc)
 target_link_libraries(ground_simulated_test PRIVATE scanforge_ground_quality GTest::gtest_main)
 gtest_discover_tests(ground_simulated_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
-add_subdirectory(raster)
 add_subdirectory(fill)
 add_subdirectory(analysis)
 

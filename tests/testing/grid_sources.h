@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "services/ground/raster/grid_file.h"
-#include "services/ground/raster/grid_source.h"
+#include "common/raster/grid_file.h"
+#include "common/raster/grid_source.h"
 
 namespace scanforge {
 

@@ -6,7 +6,6 @@ add_library(scanforge_ground_analysis STATIC
   flatness.cc
   map_render.cc
 )
-target_include_directories(scanforge_ground_analysis SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(scanforge_ground_analysis PUBLIC scanforge_ground scanforge_ground_raster ${OpenCV_LIBS}
+target_link_libraries(scanforge_ground_analysis PUBLIC scanforge_ground scanforge_raster
   Eigen3::Eigen protobuf::libprotobuf absl::status absl::statusor absl::strings
   absl::str_format)

@@ -2,9 +2,9 @@
 #define SCANFORGE_SERVICES_GROUND_ANALYSIS_DEVIATION_MAP_H_
 
 #include "absl/status/status.h"
+#include "common/raster/grid_file.h"
+#include "common/raster/grid_source.h"
 #include "services/ground/height_grid.h"
-#include "services/ground/raster/grid_file.h"
-#include "services/ground/raster/grid_source.h"
 
 namespace scanforge {
 

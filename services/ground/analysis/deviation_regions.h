@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "common/raster/grid_source.h"
 #include "services/ground/height_grid.h"
-#include "services/ground/raster/grid_source.h"
 
 namespace scanforge {
 

@@ -9,8 +9,8 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
+#include "common/raster/grid_source.h"
 #include "services/ground/analysis/deviation_regions.h"
-#include "services/ground/raster/grid_source.h"
 
 namespace scanforge {
 

@@ -9,40 +9,21 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "common/raster/grid_source.h"
+#include "common/raster/map_layout.h"
 #include "services/ground/analysis/deviation_regions.h"
 #include "services/ground/height_grid.h"
-#include "services/ground/raster/grid_source.h"
 
 namespace scanforge {
 
-// The PNG deliverables of thesis §2.5.1. Every image is laid out as
-//
-//   +----------------------+--------+
-//   | map (north up)       | legend |   legend: legend_width_px wide, at least
-//   |                      |        |           min_legend_height_px tall
-//   +----------------------+--------+
-//   | scale bar (metres)            |   scale_bar_height_px tall
-//   +-------------------------------+
-//
-// on a white background; see PlanMapLayout for the exact sizes.
+// The PNG deliverables of thesis §2.5.1, laid out as MapLayoutOptions describes.
 //
 // Every function here reads its raster a band of rows at a time and never holds the whole grid:
 // a render holds the image and one band (width × the smallest multiple of cells_per_pixel that is
 // at least 256 rows, 4 bytes a cell); a colour range holds one 256-row band and, for a quantile, a
 // histogram of at most 2^20 bins (8 MB). A quantile is the lower edge of its histogram bin: 0.01 mm
 // wide while the values span up to 2^20 × 0.01 mm ≈ 10.5 m, doubled as often as a wider span needs.
-struct MapRenderOptions {
-  // Each map pixel covers cells_per_pixel × cells_per_pixel cells (1: one pixel per cell).
-  int cells_per_pixel = 1;
-  // Cap on the map's width and height in pixels; cells_per_pixel is raised until the map fits.
-  int max_map_pixels = 8192;
-
-  bool legend = true;
-  int legend_width_px = 120;
-  int min_legend_height_px = 240;
-  bool scale_bar = true;
-  int scale_bar_height_px = 40;
-
+struct MapRenderOptions : MapLayoutOptions {
   // Height map: colour range in metres; unset ends take the min / max of the valid heights.
   std::optional<double> min_height_m;
   std::optional<double> max_height_m;
@@ -59,24 +40,6 @@ struct MapRenderOptions {
   std::array<uint8_t, 3> out_of_tolerance_rgb = {128, 0, 0};
   std::array<uint8_t, 3> region_box_rgb = {255, 0, 0};
 };
-
-struct MapLayout {
-  int cells_per_pixel = 1;
-  int map_width_px = 0;  // ceil(grid width / cells_per_pixel)
-  int map_height_px = 0;
-  int legend_x_px = 0;      // left edge of the legend (= map_width_px)
-  int image_width_px = 0;   // map_width_px + legend_width_px (if legend)
-  int image_height_px = 0;  // max(map_height_px, min_legend_height_px if legend) + scale bar
-};
-
-// The layout every Render* function uses for `frame` and `options`.
-MapLayout PlanMapLayout(const GridFrame& frame, const MapRenderOptions& options);
-
-// Pixel (x, y) of the map (origin top-left) that shows cell (col, row).
-inline void CellToPixel(const MapLayout& layout, int col, int row, int* x, int* y) {
-  *x = col / layout.cells_per_pixel;
-  *y = layout.map_height_px - 1 - row / layout.cells_per_pixel;
-}
 
 // The colour range the deviation map uses: r metres for the scale −r…+r. Without
 // deviation_range_mm, one pass over `deviation` for the quantile (to within one histogram bin).

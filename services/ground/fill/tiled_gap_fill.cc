@@ -6,8 +6,8 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/synchronization/mutex.h"
+#include "common/raster/grid_blocks.h"
 #include "common/util/parallel_for.h"
-#include "services/ground/raster/grid_blocks.h"
 
 namespace scanforge {
 namespace {

@@ -2,9 +2,9 @@
 #define SCANFORGE_SERVICES_GROUND_FILL_TILED_GAP_FILL_H_
 
 #include "absl/status/statusor.h"
+#include "common/raster/grid_file.h"
+#include "common/raster/grid_source.h"
 #include "services/ground/fill/gap_fill.h"
-#include "services/ground/raster/grid_file.h"
-#include "services/ground/raster/grid_source.h"
 
 namespace scanforge {
 

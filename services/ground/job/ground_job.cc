@@ -11,12 +11,12 @@
 #include "absl/time/clock.h"
 #include "common/formats/las/las_writer.h"
 #include "common/formats/registry.h"
+#include "common/raster/color_scale.h"
 #include "common/util/atomic_file.h"
 #include "common/util/ids.h"
 #include "common/util/json.h"
 #include "common/util/memory.h"
 #include "services/ground/analysis/deviation_map.h"
-#include "services/ground/color_scale.h"
 
 namespace scanforge {
 namespace {

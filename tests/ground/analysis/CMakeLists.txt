@@ -4,8 +4,8 @@ add_executable(ground_analysis_test
   flatness_test.cc
   map_render_test.cc
 )
-target_link_libraries(ground_analysis_test PRIVATE scanforge_ground_analysis GTest::gtest_main
-  GTest::gmock)
+target_link_libraries(ground_analysis_test PRIVATE scanforge_ground_analysis ${OpenCV_LIBS}
+  GTest::gtest_main GTest::gmock)
 gtest_discover_tests(ground_analysis_test DISCOVERY_TIMEOUT 60)
 
 scanforge_add_fuzzer(flatness_input_fuzz ${CMAKE_CURRENT_SOURCE_DIR}/flatness_input_fuzz.cc

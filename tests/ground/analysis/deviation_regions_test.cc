@@ -8,7 +8,7 @@
 #include <random>
 #include <string>
 
-#include "services/ground/raster/grid_file.h"
+#include "common/raster/grid_file.h"
 #include "tests/testing/grid_sources.h"
 #include "tests/testing/temp_dir.h"
 

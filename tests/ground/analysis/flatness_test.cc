@@ -10,7 +10,7 @@
 #include <string>
 
 #include "absl/strings/match.h"
-#include "services/ground/raster/grid_file.h"
+#include "common/raster/grid_file.h"
 #include "tests/testing/grid_sources.h"
 #include "tests/testing/temp_dir.h"
 

@@ -14,8 +14,8 @@
 #include <utility>
 #include <vector>
 
-#include "services/ground/color_scale.h"
-#include "services/ground/raster/grid_file.h"
+#include "common/raster/color_scale.h"
+#include "common/raster/grid_file.h"
 #include "tests/testing/grid_sources.h"
 #include "tests/testing/temp_dir.h"
 
@@ -61,33 +61,6 @@ HeightGrid TwoLevelFloor() {
     for (int col = 0; col < 10; ++col) grid.at(col, row) = HeightGrid::kNoData;
   }
   return grid;
-}
-
-TEST(MapLayoutTest, SizesDownsamplingAndCap) {
-  MapRenderOptions options;
-  MapLayout layout = PlanMapLayout(Frame(200, 100), options);
-  EXPECT_EQ(layout.cells_per_pixel, 1);
-  EXPECT_EQ(layout.map_width_px, 200);
-  EXPECT_EQ(layout.map_height_px, 100);
-  EXPECT_EQ(layout.legend_x_px, 200);
-  EXPECT_EQ(layout.image_width_px, 200 + 120);
-  EXPECT_EQ(layout.image_height_px, 240 + 40);
-
-  options.cells_per_pixel = 3;
-  layout = PlanMapLayout(Frame(200, 100), options);
-  EXPECT_EQ(layout.map_width_px, 67);
-  EXPECT_EQ(layout.map_height_px, 34);
-
-  options.cells_per_pixel = 1;
-  options.max_map_pixels = 64;
-  options.legend = false;
-  options.scale_bar = false;
-  layout = PlanMapLayout(Frame(1000, 300), options);
-  EXPECT_EQ(layout.cells_per_pixel, 16);
-  EXPECT_EQ(layout.map_width_px, 63);
-  EXPECT_EQ(layout.map_height_px, 19);
-  EXPECT_EQ(layout.image_width_px, 63);
-  EXPECT_EQ(layout.image_height_px, 19);
 }
 
 TEST(RenderHeightMapTest, NorthIsUpHighIsRedAndTheLegendIsOnTheRight) {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <vector>
 
-#include "services/ground/raster/grid_file.h"
-#include "services/ground/raster/grid_source.h"
+#include "common/raster/grid_file.h"
+#include "common/raster/grid_source.h"
 #include "tests/testing/temp_dir.h"
 
 namespace scanforge {

@@ -1,5 +1,5 @@
-#ifndef SCANFORGE_SERVICES_GROUND_RASTER_GRID_SOURCE_H_
-#define SCANFORGE_SERVICES_GROUND_RASTER_GRID_SOURCE_H_
+#ifndef SCANFORGE_COMMON_RASTER_GRID_SOURCE_H_
+#define SCANFORGE_COMMON_RASTER_GRID_SOURCE_H_
 
 #include <cstdint>
 
@@ -44,4 +44,4 @@ absl::StatusOr<HeightGrid> ReadWindow(const GridSource& source, int col0, int ro
 
 }  // namespace scanforge
 
-#endif  // SCANFORGE_SERVICES_GROUND_RASTER_GRID_SOURCE_H_
+#endif  // SCANFORGE_COMMON_RASTER_GRID_SOURCE_H_

@@ -1,11 +1,11 @@
-#ifndef SCANFORGE_SERVICES_GROUND_RASTER_GRID_FILE_H_
-#define SCANFORGE_SERVICES_GROUND_RASTER_GRID_FILE_H_
+#ifndef SCANFORGE_COMMON_RASTER_GRID_FILE_H_
+#define SCANFORGE_COMMON_RASTER_GRID_FILE_H_
 
 #include <memory>
 #include <string>
 
 #include "absl/status/statusor.h"
-#include "services/ground/raster/grid_source.h"
+#include "common/raster/grid_source.h"
 
 namespace scanforge {
 
@@ -51,4 +51,4 @@ class GridFile : public GridSource {
 
 }  // namespace scanforge
 
-#endif  // SCANFORGE_SERVICES_GROUND_RASTER_GRID_FILE_H_
+#endif  // SCANFORGE_COMMON_RASTER_GRID_FILE_H_

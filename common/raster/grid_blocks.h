@@ -1,5 +1,5 @@
-#ifndef SCANFORGE_SERVICES_GROUND_RASTER_GRID_BLOCKS_H_
-#define SCANFORGE_SERVICES_GROUND_RASTER_GRID_BLOCKS_H_
+#ifndef SCANFORGE_COMMON_RASTER_GRID_BLOCKS_H_
+#define SCANFORGE_COMMON_RASTER_GRID_BLOCKS_H_
 
 #include <algorithm>
 #include <vector>
@@ -40,4 +40,4 @@ inline GridBlock WithHalo(const GridBlock& block, int halo, const GridFrame& fra
 
 }  // namespace scanforge
 
-#endif  // SCANFORGE_SERVICES_GROUND_RASTER_GRID_BLOCKS_H_
+#endif  // SCANFORGE_COMMON_RASTER_GRID_BLOCKS_H_

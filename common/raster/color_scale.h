@@ -1,5 +1,5 @@
-#ifndef SCANFORGE_SERVICES_GROUND_COLOR_SCALE_H_
-#define SCANFORGE_SERVICES_GROUND_COLOR_SCALE_H_
+#ifndef SCANFORGE_COMMON_RASTER_COLOR_SCALE_H_
+#define SCANFORGE_COMMON_RASTER_COLOR_SCALE_H_
 
 #include <array>
 #include <cstdint>
@@ -13,4 +13,4 @@ std::array<uint8_t, 3> CoolToWarm(double t);
 
 }  // namespace scanforge
 
-#endif  // SCANFORGE_SERVICES_GROUND_COLOR_SCALE_H_
+#endif  // SCANFORGE_COMMON_RASTER_COLOR_SCALE_H_

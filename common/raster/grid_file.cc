@@ -1,4 +1,4 @@
-#include "services/ground/raster/grid_file.h"
+#include "common/raster/grid_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

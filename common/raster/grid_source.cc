@@ -1,4 +1,4 @@
-#include "services/ground/raster/grid_source.h"
+#include "common/raster/grid_source.h"
 
 #include <algorithm>
 #include <cstring>

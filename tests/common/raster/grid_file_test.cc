@@ -1,4 +1,4 @@
-#include "services/ground/raster/grid_file.h"
+#include "common/raster/grid_file.h"
 
 #include <gtest/gtest.h>
 
@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "services/ground/raster/grid_blocks.h"
-#include "services/ground/raster/grid_source.h"
+#include "common/raster/grid_blocks.h"
+#include "common/raster/grid_source.h"
 #include "tests/testing/temp_dir.h"
 
 namespace scanforge {

@@ -1,4 +1,4 @@
-#include "services/ground/color_scale.h"
+#include "common/raster/color_scale.h"
 
 #include <algorithm>
 #include <cmath>

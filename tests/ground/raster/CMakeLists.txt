@@ -1,3 +1,0 @@
-add_executable(grid_file_test grid_file_test.cc)
-target_link_libraries(grid_file_test PRIVATE scanforge_ground_raster GTest::gtest_main)
-gtest_discover_tests(grid_file_test DISCOVERY_TIMEOUT 60)
