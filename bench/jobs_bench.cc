@@ -2,6 +2,7 @@
 // heartbeats, and the cost of a long history of finished jobs (tombstones) for leasing and for the
 // restart recovery scan. Prints figures; asserts nothing about them. See bench/README.md.
 
+#include <google/protobuf/struct.pb.h>
 #include <grpcpp/client_context.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -33,6 +34,7 @@
 #include "absl/synchronization/mutex.h"
 #include "absl/synchronization/notification.h"
 #include "absl/time/time.h"
+#include "common/jobs/service_registry.h"
 #include "common/rpc/channel.h"
 #include "common/rpc/status.h"
 #include "common/store/blob_store.h"
@@ -47,7 +49,6 @@
 #include "spdlog/sinks/basic_file_sink.h"
 #include "spdlog/spdlog.h"
 #include "worker/grpc_job_broker.h"
-#include "worker/service_registry.h"
 #include "worker/worker.h"
 
 ABSL_FLAG(int32_t, jobs, 20000, "Jobs per throughput phase (WAL, fsync off).");
@@ -316,6 +317,7 @@ absl::StatusOr<v1::Job> SubmitOne(v1::JobService::Stub* stub, const GatewayChann
   SetDeadline(&context);
   v1::SubmitJobRequest request;
   request.set_kind(std::string(kind));
+  request.set_queue_unserved(true);  // workers may not have announced their kinds yet
   request.set_survey_id(std::string(survey));
   v1::SubmitJobResponse response;
   absl::Status status = FromGrpcStatus(stub->Submit(&context, request, &response));
@@ -388,6 +390,16 @@ absl::StatusOr<std::unique_ptr<Gateway>> StartGateway(const std::string& dir, bo
   options.tokens_file = *tokens;
   options.database.sync_writes = sync_writes;
   return Gateway::Start(options);
+}
+
+// One service whose one kind does nothing: the bench measures the queue, not a job.
+absl::StatusOr<ServiceRegistry> NoopRegistry() {
+  return ServiceRegistry::Create(
+      {{.name = "bench",
+        .summary = "no-op jobs",
+        .kinds = {{.kind = kNoopKind,
+                   .params = google::protobuf::Struct::descriptor(),
+                   .run = [](JobContext&) { return absl::OkStatus(); }}}}});
 }
 
 // Workers as a separate worker process would run them: each with its own channel (worker token),
@@ -497,13 +509,9 @@ absl::Status RunThroughput(const Config& config, bool sync_writes, int jobs) {
   counter.Start();
   if (absl::Status s = AwaitWatchLive(counter, stub.get(), *operator_channel); !s.ok()) return s;
 
-  ServiceRegistry registry;
-  if (absl::Status s =
-          registry.Register("bench", kNoopKind, [](JobContext&) { return absl::OkStatus(); });
-      !s.ok()) {
-    return s;
-  }
-  WorkerPool workers(port, config.workers, &registry);
+  absl::StatusOr<ServiceRegistry> registry = NoopRegistry();
+  if (!registry.ok()) return registry.status();
+  WorkerPool workers(port, config.workers, &*registry);
   if (!workers.status().ok()) return workers.status();
 
   Print(
@@ -751,13 +759,9 @@ absl::Status RunLatency(const Config& config) {
                         Format(rpc, "ms")));
   Print(absl::StrFormat("[watch latency, idle]   (%s)", idle_cpu));
 
-  ServiceRegistry registry;
-  if (absl::Status s =
-          registry.Register("bench", kNoopKind, [](JobContext&) { return absl::OkStatus(); });
-      !s.ok()) {
-    return s;
-  }
-  WorkerPool workers(port, config.workers, &registry);
+  absl::StatusOr<ServiceRegistry> registry = NoopRegistry();
+  if (!registry.ok()) return registry.status();
+  WorkerPool workers(port, config.workers, &*registry);
   if (!workers.status().ok()) return workers.status();
   absl::StatusOr<GatewayChannel> operator_channel = Connect(port, kOperatorToken);
   if (!operator_channel.ok()) return operator_channel.status();
@@ -834,6 +838,7 @@ absl::Status Cycle(JobQueue* queue, CycleTimes* times) {
   static const std::vector<std::string> kKinds = {kNoopKind};
   v1::SubmitJobRequest submit;
   submit.set_kind(kNoopKind);
+  submit.set_queue_unserved(true);
   const TimePoint t0 = SteadyClock::now();
   absl::StatusOr<v1::SubmitJobResponse> submitted = queue->Submit(submit);
   if (!submitted.ok()) return submitted.status();
@@ -914,6 +919,8 @@ absl::Status RunBacklog(const Config& config) {
     if (!direct.ok()) return direct.status();
     v1::SubmitJobRequest submit;
     submit.set_kind(kNoopKind);
+    submit.set_queue_unserved(true);
+    submit.set_queue_unserved(true);
     const TimePoint start = SteadyClock::now();
     for (int i = 0; i < config.history; ++i) {
       if (absl::StatusOr<v1::SubmitJobResponse> r = direct->queue->Submit(submit); !r.ok()) {

@@ -73,3 +73,5 @@ add_library(scanforge_cli STATIC
   cli/terminal.cc
 )
 target_link_libraries(scanforge_cli PUBLIC scanforge_store scanforge_proto scanforge_util)
+
+add_subdirectory(raster)

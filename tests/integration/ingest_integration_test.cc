@@ -12,6 +12,7 @@
 #include "common/util/sha256.h"
 #include "gtest/gtest.h"
 #include "scanforge/v1/ground.pb.h"
+#include "scanforge/v1/ingest.pb.h"
 #include "scanforge/v1/survey.pb.h"
 #include "tests/integration/cluster.h"
 

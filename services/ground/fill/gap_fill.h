@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "absl/status/statusor.h"
-#include "services/ground/height_grid.h"
+#include "common/raster/height_grid.h"
 
 namespace scanforge {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "absl/status/status.h"
-#include "services/ground/height_grid.h"
+#include "common/raster/height_grid.h"
 
 namespace scanforge {
 namespace {

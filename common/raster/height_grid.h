@@ -1,5 +1,5 @@
-#ifndef SCANFORGE_SERVICES_GROUND_HEIGHT_GRID_H_
-#define SCANFORGE_SERVICES_GROUND_HEIGHT_GRID_H_
+#ifndef SCANFORGE_COMMON_RASTER_HEIGHT_GRID_H_
+#define SCANFORGE_COMMON_RASTER_HEIGHT_GRID_H_
 
 #include <cmath>
 #include <cstdint>
@@ -60,4 +60,4 @@ class HeightGrid {
 
 }  // namespace scanforge
 
-#endif  // SCANFORGE_SERVICES_GROUND_HEIGHT_GRID_H_
+#endif  // SCANFORGE_COMMON_RASTER_HEIGHT_GRID_H_

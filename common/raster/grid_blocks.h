@@ -1,10 +1,10 @@
-#ifndef SCANFORGE_SERVICES_GROUND_RASTER_GRID_BLOCKS_H_
-#define SCANFORGE_SERVICES_GROUND_RASTER_GRID_BLOCKS_H_
+#ifndef SCANFORGE_COMMON_RASTER_GRID_BLOCKS_H_
+#define SCANFORGE_COMMON_RASTER_GRID_BLOCKS_H_
 
 #include <algorithm>
 #include <vector>
 
-#include "services/ground/height_grid.h"
+#include "common/raster/height_grid.h"
 
 namespace scanforge {
 
@@ -40,4 +40,4 @@ inline GridBlock WithHalo(const GridBlock& block, int halo, const GridFrame& fra
 
 }  // namespace scanforge
 
-#endif  // SCANFORGE_SERVICES_GROUND_RASTER_GRID_BLOCKS_H_
+#endif  // SCANFORGE_COMMON_RASTER_GRID_BLOCKS_H_

@@ -1,11 +1,11 @@
-#ifndef SCANFORGE_SERVICES_GROUND_RASTER_GRID_SOURCE_H_
-#define SCANFORGE_SERVICES_GROUND_RASTER_GRID_SOURCE_H_
+#ifndef SCANFORGE_COMMON_RASTER_GRID_SOURCE_H_
+#define SCANFORGE_COMMON_RASTER_GRID_SOURCE_H_
 
 #include <cstdint>
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
-#include "services/ground/height_grid.h"
+#include "common/raster/height_grid.h"
 
 namespace scanforge {
 
@@ -44,4 +44,4 @@ absl::StatusOr<HeightGrid> ReadWindow(const GridSource& source, int col0, int ro
 
 }  // namespace scanforge
 
-#endif  // SCANFORGE_SERVICES_GROUND_RASTER_GRID_SOURCE_H_
+#endif  // SCANFORGE_COMMON_RASTER_GRID_SOURCE_H_
