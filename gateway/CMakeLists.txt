@@ -6,11 +6,12 @@ add_library(scanforge_gateway STATIC
   job_service.cc
   store_service.cc
   watch_hub.cc
+  worker_roster.cc
   worker_service.cc
 )
 target_link_libraries(scanforge_gateway PUBLIC
   scanforge_store scanforge_rpc spdlog::spdlog gRPC::grpc++_reflection
-  absl::flat_hash_map absl::flags)
+  absl::cleanup absl::flat_hash_map absl::flags)
 
 add_executable(scanforge-gateway main.cc)
 target_link_libraries(scanforge-gateway PRIVATE scanforge_gateway absl::flags)

@@ -16,6 +16,12 @@
 #include "spdlog/spdlog.h"
 
 namespace scanforge {
+namespace {
+
+// grpc.health.v1 service name of a job kind: SERVING while a live worker serves the kind.
+constexpr absl::string_view kKindHealthPrefix = "scanforge.kind.";
+
+}  // namespace
 
 absl::StatusOr<std::unique_ptr<Gateway>> Gateway::Start(const GatewayOptions& options) {
   std::unique_ptr<Gateway> gateway(new Gateway());
@@ -76,6 +82,11 @@ absl::StatusOr<std::unique_ptr<Gateway>> Gateway::Start(const GatewayOptions& op
   if (gateway->server_ == nullptr || gateway->port_ == 0) {
     return absl::UnavailableError(absl::StrCat("cannot listen on ", options.listen));
   }
+  if (grpc::HealthCheckServiceInterface* health = gateway->server_->GetHealthCheckService()) {
+    gateway->queue_->SetServedListener([health](const std::string& kind, bool served) {
+      health->SetServingStatus(absl::StrCat(kKindHealthPrefix, kind), served);
+    });
+  }
   gateway->reaper_interval_ms_ = options.reaper_interval_ms;
   gateway->reaper_ = std::thread([g = gateway.get()] { g->ReapLeases(); });
   spdlog::info("gateway listening on port {} (data in {}, auth {}, tls {})", gateway->port_,
@@ -102,6 +113,8 @@ void Gateway::Shutdown() {
   if (reaper_.joinable()) reaper_.join();
   // Long polls and watch streams return once the queue shuts down; then the server can drain.
   queue_->Shutdown();
+  // In-process workers may still announce themselves; the health service goes with the server.
+  queue_->SetServedListener(nullptr);
   server_->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(5));
   server_->Wait();
 }

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 
+#include "absl/cleanup/cleanup.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
 #include "common/store/proto_convert.h"
 #include "common/util/ids.h"
 #include "scanforge/v1/data.pb.h"
@@ -32,6 +34,14 @@ absl::Status StaleLease(absl::string_view job_id, uint64_t epoch) {
       " is not current (it expired, was granted again, or the job was cancelled or finished)"));
 }
 
+std::string KindList(const std::set<std::string>& kinds) {
+  return kinds.empty() ? "none" : absl::StrJoin(kinds, ", ");
+}
+
+int64_t LivenessMs(const JobQueueOptions& options) {
+  return options.worker_liveness_ms > 0 ? options.worker_liveness_ms : 3 * options.lease_ms;
+}
+
 }  // namespace
 
 bool IsTerminal(v1::JobState state) {
@@ -44,7 +54,8 @@ JobQueue::JobQueue(RocksDatabase* database, BlobStore* blobs, const JobQueueOpti
       blobs_(blobs),
       options_(options),
       clock_(clock),
-      hub_(options.watch_backlog) {}
+      hub_(options.watch_backlog),
+      roster_(clock, LivenessMs(options)) {}
 
 JobQueue::~JobQueue() { Shutdown(); }
 
@@ -222,9 +233,73 @@ absl::Status JobQueue::Commit(std::vector<v1::Job> updates, rocksdb::WriteBatch*
   const int64_t now = clock_->NowMs();
   for (const v1::Job& job : updates) {
     Apply(job);
-    hub_.Publish(job, now);
+    hub_.Publish(Shown(job), now);
   }
   return absl::OkStatus();
+}
+
+v1::Job JobQueue::Shown(v1::Job job) const {
+  if (job.state() == v1::QUEUED && !served_.contains(job.kind())) {
+    job.set_waiting(absl::StrCat("no worker serves ", job.kind()));
+  }
+  return job;
+}
+
+absl::Status JobQueue::CheckServed(const v1::SubmitJobRequest& request) {
+  if (request.queue_unserved() || roster_.Serves(request.kind())) return absl::OkStatus();
+  constexpr absl::string_view kAnyway = "; submit with queue_unserved to queue it anyway";
+  const std::vector<std::string>& known = options_.known_kinds;
+  if (!known.empty() && std::find(known.begin(), known.end(), request.kind()) == known.end()) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "unknown kind '", request.kind(),
+        "' (known: ", KindList(std::set<std::string>(known.begin(), known.end())), ")", kAnyway));
+  }
+  return absl::FailedPreconditionError(
+      absl::StrCat("no worker serves kind '", request.kind(),
+                   "' (served now: ", KindList(roster_.ServedKinds()), ")", kAnyway));
+}
+
+void JobQueue::RefreshServed() {
+  absl::MutexLock served_lock(&served_mu_);
+  roster_.Prune();
+  std::set<std::string> served = roster_.ServedKinds();
+  std::set<std::string> changed;
+  std::vector<std::pair<std::string, bool>> changes;
+  {
+    absl::MutexLock lock(&mu_);
+    if (served == served_) return;
+    for (const std::string& kind : served) {
+      if (!served_.contains(kind)) changed.insert(kind);
+    }
+    for (const std::string& kind : served_) {
+      if (!served.contains(kind)) changed.insert(kind);
+    }
+    served_ = std::move(served);
+    const int64_t now = clock_->NowMs();
+    for (const auto& [id, entry] : active_) {
+      if (entry.job.state() == v1::QUEUED && changed.contains(entry.job.kind())) {
+        hub_.Publish(Shown(entry.job), now);
+      }
+    }
+    for (const std::string& kind : changed) changes.emplace_back(kind, served_.contains(kind));
+  }
+  if (listener_ == nullptr) return;
+  for (const auto& [kind, served_now] : changes) listener_(kind, served_now);
+}
+
+void JobQueue::SetServedListener(ServedListener listener) {
+  absl::MutexLock served_lock(&served_mu_);
+  listener_ = std::move(listener);
+  if (listener_ == nullptr) return;
+  std::set<std::string> served;
+  {
+    absl::MutexLock lock(&mu_);
+    served = served_;
+  }
+  for (const std::string& kind : options_.known_kinds) {
+    if (!served.contains(kind)) listener_(kind, false);
+  }
+  for (const std::string& kind : served) listener_(kind, true);
 }
 
 absl::StatusOr<v1::SubmitJobResponse> JobQueue::Submit(const v1::SubmitJobRequest& request) {
@@ -242,7 +317,7 @@ absl::StatusOr<v1::SubmitJobResponse> JobQueue::Submit(const v1::SubmitJobReques
     if (existing->has_value()) {
       auto it = active_.find(**existing);
       if (it != active_.end()) {
-        *response.mutable_job() = it->second.job;
+        *response.mutable_job() = Shown(it->second.job);
       } else {
         absl::StatusOr<std::optional<v1::Job>> job = LoadJob(**existing);
         if (!job.ok()) return job.status();
@@ -253,6 +328,7 @@ absl::StatusOr<v1::SubmitJobResponse> JobQueue::Submit(const v1::SubmitJobReques
       return response;
     }
   }
+  if (absl::Status status = CheckServed(request); !status.ok()) return status;
 
   const int64_t now = clock_->NowMs();
   v1::Job job;
@@ -304,8 +380,8 @@ absl::StatusOr<v1::SubmitJobResponse> JobQueue::Submit(const v1::SubmitJobReques
     }
     Index(entry);
   }
-  hub_.Publish(job, now);
-  *response.mutable_job() = std::move(job);
+  *response.mutable_job() = Shown(std::move(job));
+  hub_.Publish(response.job(), now);
   return response;
 }
 
@@ -313,7 +389,7 @@ absl::StatusOr<v1::Job> JobQueue::Get(absl::string_view job_id) {
   {
     absl::MutexLock lock(&mu_);
     auto it = active_.find(job_id);
-    if (it != active_.end()) return it->second.job;
+    if (it != active_.end()) return Shown(it->second.job);
   }
   absl::StatusOr<std::optional<v1::Job>> job = LoadJob(job_id);
   if (!job.ok()) return job.status();
@@ -363,6 +439,8 @@ absl::StatusOr<v1::ListJobsResponse> JobQueue::List(const v1::ListJobsRequest& r
   if (absl::Status status = FromRocksStatus(it->status(), "listing jobs"); !status.ok()) {
     return status;
   }
+  absl::MutexLock lock(&mu_);
+  for (v1::Job& job : *response.mutable_jobs()) job = Shown(std::move(job));
   return response;
 }
 
@@ -403,6 +481,9 @@ absl::StatusOr<std::optional<v1::Job>> JobQueue::Lease(absl::string_view worker_
   if (worker_id.empty()) return absl::InvalidArgumentError("worker_id: required");
   if (kinds.empty()) return absl::InvalidArgumentError("kinds: at least one");
   const absl::Time give_up = absl::Now() + std::min(wait, kMaxLeaseWait);
+  // The worker counts as live for the whole long poll, however long it waits.
+  if (roster_.BeginLease(worker_id, kinds)) RefreshServed();
+  absl::Cleanup end_lease = [this, worker_id] { roster_.EndLease(worker_id); };
   absl::MutexLock lock(&mu_);
   while (true) {
     if (shut_down_) return absl::UnavailableError("the gateway is shutting down");
@@ -448,6 +529,16 @@ absl::StatusOr<JobQueue::ActiveJob*> JobQueue::CurrentLease(absl::string_view jo
 }
 
 absl::StatusOr<v1::HeartbeatResponse> JobQueue::Heartbeat(const v1::HeartbeatRequest& request) {
+  std::string worker_id = request.worker_id();
+  std::string kind;
+  absl::StatusOr<v1::HeartbeatResponse> response = ExtendLease(request, &worker_id, &kind);
+  if (!worker_id.empty() && roster_.Touch(worker_id, kind)) RefreshServed();
+  return response;
+}
+
+absl::StatusOr<v1::HeartbeatResponse> JobQueue::ExtendLease(const v1::HeartbeatRequest& request,
+                                                            std::string* worker_id,
+                                                            std::string* kind) {
   absl::MutexLock lock(&mu_);
   v1::HeartbeatResponse response;
   absl::StatusOr<ActiveJob*> entry = CurrentLease(request.job_id(), request.lease_epoch());
@@ -461,6 +552,9 @@ absl::StatusOr<v1::HeartbeatResponse> JobQueue::Heartbeat(const v1::HeartbeatReq
     return response;
   }
   v1::Job job = (*entry)->job;
+  // Workers older than HeartbeatRequest.worker_id still name themselves through their lease.
+  if (worker_id->empty()) *worker_id = job.worker_id();
+  *kind = job.kind();
   *job.mutable_progress() = request.progress();
   job.set_lease_deadline_ms(clock_->NowMs() + options_.lease_ms);
   rocksdb::WriteBatch batch;
@@ -555,6 +649,11 @@ absl::Status JobQueue::Fail(const v1::FailRequest& request) {
 }
 
 absl::StatusOr<int> JobQueue::ExpireLeases() {
+  RefreshServed();
+  return ExpireRunningLeases();
+}
+
+absl::StatusOr<int> JobQueue::ExpireRunningLeases() {
   absl::MutexLock lock(&mu_);
   const int64_t now = clock_->NowMs();
   std::vector<v1::Job> updates;

@@ -2,6 +2,7 @@
 #define SCANFORGE_GATEWAY_JOB_QUEUE_H_
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <set>
@@ -20,6 +21,7 @@
 #include "common/store/rocks_database.h"
 #include "common/util/clock.h"
 #include "gateway/watch_hub.h"
+#include "gateway/worker_roster.h"
 #include "scanforge/v1/jobs.pb.h"
 #include "scanforge/v1/worker.pb.h"
 
@@ -35,7 +37,16 @@ struct JobQueueOptions {
   int64_t backoff_max_ms = 60'000;
   // Events a Watch may fall behind before it is ended.
   size_t watch_backlog = 10'000;
+  // A worker counts as serving its kinds this long after its last lease call or heartbeat.
+  // 0: 3 x lease_ms.
+  int64_t worker_liveness_ms = 0;
+  // The kinds this deployment has handlers for, so that a typo is told apart from a kind whose
+  // workers are all down. Empty: no list.
+  std::vector<std::string> known_kinds;
 };
+
+// Told that `kind` became served (a live worker announced it) or unserved.
+using ServedListener = std::function<void(const std::string& kind, bool served)>;
 
 // The durable job queue: at-least-once delivery with leases, priorities, dependencies, retries
 // with backoff, idempotent submission and cancellation.
@@ -49,6 +60,10 @@ struct JobQueueOptions {
 // Each lease carries an epoch, the job's fencing token. Heartbeat, Complete, Fail and every store
 // write (WithFence) name it, and are refused once the lease has expired, been re-granted or the
 // job cancelled.
+//
+// A worker announces its kinds with every lease call (see WorkerRoster). Submit refuses a kind no
+// live worker serves unless asked to queue it anyway, and a QUEUED job of such a kind shows why
+// it waits.
 class JobQueue : public FenceGate {
  public:
   static absl::StatusOr<std::unique_ptr<JobQueue>> Open(RocksDatabase* database, BlobStore* blobs,
@@ -72,8 +87,13 @@ class JobQueue : public FenceGate {
   absl::Status Fail(const v1::FailRequest& request);
 
   // Puts the jobs whose leases ran out back in the queue (or fails them after their last
-  // attempt). Returns how many. The gateway calls it periodically.
+  // attempt), and notices workers gone silent. Returns how many leases expired. The gateway calls
+  // it periodically.
   absl::StatusOr<int> ExpireLeases();
+
+  // `listener` (null: none) is told of every later change of a kind's served state, and at once
+  // of each known kind's and each served kind's state now.
+  void SetServedListener(ServedListener listener);
 
   absl::Status WithFence(const Fence& fence, absl::FunctionRef<absl::Status()> write) override;
 
@@ -118,12 +138,29 @@ class JobQueue : public FenceGate {
   absl::StatusOr<std::optional<v1::Job>> LoadJob(absl::string_view job_id);
   void PromoteDue(int64_t now) ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_);
   int64_t Backoff(int attempt) const;
+  absl::StatusOr<int> ExpireRunningLeases();
+  // Heartbeat's part under mu_. Sets `worker_id` (if empty) and `kind` from a current lease.
+  absl::StatusOr<v1::HeartbeatResponse> ExtendLease(const v1::HeartbeatRequest& request,
+                                                    std::string* worker_id, std::string* kind);
+
+  // OK when a live worker serves the request's kind or it asks to be queued anyway.
+  absl::Status CheckServed(const v1::SubmitJobRequest& request);
+  // Compares the served kinds with those last seen; on a change, publishes every QUEUED job of
+  // a changed kind (its `waiting` changed) and tells the listener.
+  void RefreshServed() ABSL_LOCKS_EXCLUDED(mu_, served_mu_);
+  // `job` as readers see it, with `waiting` filled in.
+  v1::Job Shown(v1::Job job) const ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_);
 
   RocksDatabase* const database_;
   BlobStore* const blobs_;
   const JobQueueOptions options_;
   Clock* const clock_;
   WatchHub hub_;
+  WorkerRoster roster_;
+
+  // Serializes RefreshServed, so the listener hears the changes in order. Taken before mu_.
+  absl::Mutex served_mu_ ABSL_ACQUIRED_BEFORE(mu_);
+  ServedListener listener_ ABSL_GUARDED_BY(served_mu_);
 
   absl::Mutex mu_;
   absl::CondVar work_ready_;
@@ -132,6 +169,8 @@ class JobQueue : public FenceGate {
   absl::flat_hash_map<std::string, std::set<ReadyKey>> ready_ ABSL_GUARDED_BY(mu_);
   std::set<std::pair<int64_t, std::string>> delayed_ ABSL_GUARDED_BY(mu_);
   std::set<std::pair<int64_t, std::string>> running_ ABSL_GUARDED_BY(mu_);
+  // The served kinds as of the last RefreshServed.
+  std::set<std::string> served_ ABSL_GUARDED_BY(mu_);
 };
 
 bool IsTerminal(v1::JobState state);

@@ -70,6 +70,8 @@ void Worker::Run(const v1::Job& job) {
       v1::HeartbeatRequest request;
       request.set_job_id(job.id());
       request.set_lease_epoch(job.lease_epoch());
+      // The slot's id, as granted: keeps the slot live in the gateway while it runs a long job.
+      request.set_worker_id(job.worker_id());
       *request.mutable_progress() = context.progress();
       absl::StatusOr<v1::HeartbeatResponse> reply = broker_->Heartbeat(request);
       if (!reply.ok()) {

@@ -47,6 +47,8 @@ class JobQueueTest : public Test {
     request.set_priority(priority);
     for (const std::string& dep : deps) request.add_depends_on(dep);
     request.set_idempotency_key(key);
+    // These tests are of queue semantics, not of which kinds workers serve.
+    request.set_queue_unserved(true);
     absl::StatusOr<v1::SubmitJobResponse> response = queue_->Submit(request);
     EXPECT_TRUE(response.ok()) << response.status();
     return response.ok() ? response->job() : v1::Job();
@@ -85,8 +87,11 @@ class JobQueueTest : public Test {
 };
 
 TEST_F(JobQueueTest, RunsAJobThroughItsStates) {
+  // The worker announces "k" first, so the watch sees no event of the job ceasing to wait.
+  EXPECT_FALSE(Lease().has_value());
   std::unique_ptr<JobWatch> watch = queue_->Watch("");
   v1::Job job = Submit("k");
+  EXPECT_TRUE(job.waiting().empty());
   EXPECT_EQ(job.state(), v1::QUEUED);
   EXPECT_EQ(job.max_attempts(), 3);
 
@@ -245,6 +250,7 @@ TEST_F(JobQueueTest, DependenciesOrderAndPropagateFailure) {
   v1::SubmitJobRequest unknown;
   unknown.set_kind("k");
   unknown.add_depends_on("jnope");
+  unknown.set_queue_unserved(true);
   EXPECT_EQ(queue_->Submit(unknown).status().code(), absl::StatusCode::kNotFound);
   // A job whose dependency already succeeded is ready at once.
   v1::Job e = Submit("k", 0, {a.id()});
