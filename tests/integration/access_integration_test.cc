@@ -15,6 +15,7 @@ namespace {
 grpc::StatusCode SubmitAs(Cluster& cluster, const std::string& token) {
   v1::SubmitJobRequest request;
   request.set_kind("test.steps");
+  request.set_queue_unserved(true);  // no worker: only access is under test
   v1::SubmitJobResponse response;
   return cluster.Jobs(token)->Submit(cluster.Context(token).get(), request, &response).error_code();
 }
@@ -159,6 +160,7 @@ TEST(AccessIntegrationTest, ChecksumServiceVerifiesUploadsEndToEnd) {
   v1::SubmitJobRequest request;
   request.set_kind("checksum");
   request.mutable_params()->PackFrom(params);
+  request.set_queue_unserved(true);  // the worker may not have announced itself yet
   v1::SubmitJobResponse submitted;
   ASSERT_TRUE(cluster.Jobs()->Submit(cluster.Context().get(), request, &submitted).ok());
   v1::Job done = cluster.WaitFor(submitted.job().id(), IsDone);

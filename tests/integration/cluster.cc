@@ -13,6 +13,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
 #include "common/util/file.h"
+#include "grpc/health/v1/health.grpc.pb.h"
 #include "gtest/gtest.h"
 
 namespace scanforge {
@@ -134,10 +135,27 @@ v1::Job Cluster::Submit(const std::string& kind, const std::string& params_json,
   EXPECT_TRUE(google::protobuf::util::JsonStringToMessage(params_json, &params).ok());
   request.mutable_params()->PackFrom(params);
   for (const std::string& dep : depends_on) request.add_depends_on(dep);
+  request.set_queue_unserved(true);
   v1::SubmitJobResponse response;
   grpc::Status status = Jobs()->Submit(Context().get(), request, &response);
   EXPECT_TRUE(status.ok()) << status.error_message();
   return response.job();
+}
+
+bool Cluster::WaitForKind(const std::string& kind, absl::Duration timeout) {
+  auto health = grpc::health::v1::Health::NewStub(Channel("").channel());
+  grpc::health::v1::HealthCheckRequest request;
+  request.set_service("scanforge.kind." + kind);
+  const absl::Time give_up = absl::Now() + timeout;
+  while (absl::Now() < give_up) {
+    grpc::health::v1::HealthCheckResponse response;
+    if (health->Check(Context("").get(), request, &response).ok() &&
+        response.status() == grpc::health::v1::HealthCheckResponse::SERVING) {
+      return true;
+    }
+    absl::SleepFor(absl::Milliseconds(25));
+  }
+  return false;
 }
 
 v1::Job Cluster::Get(const std::string& job_id) {

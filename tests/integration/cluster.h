@@ -65,8 +65,13 @@ class Cluster {
   std::unique_ptr<grpc::ClientContext> Context(const std::string& token = kOperator,
                                                absl::Duration timeout = absl::Seconds(10)) const;
 
+  // Submits with queue_unserved: the tests of queue semantics often submit before a worker's
+  // first lease has announced the kind.
   v1::Job Submit(const std::string& kind, const std::string& params_json = "{}",
                  std::vector<std::string> depends_on = {});
+  // Polls the gateway's health of `kind` (grpc.health.v1 service "scanforge.kind.<kind>") until
+  // it is SERVING; false after `timeout`.
+  bool WaitForKind(const std::string& kind, absl::Duration timeout = absl::Seconds(30));
   v1::Job Get(const std::string& job_id);
   // Polls until `done` holds for the job; fails the test after `timeout`.
   v1::Job WaitFor(const std::string& job_id, const std::function<bool(const v1::Job&)>& done,

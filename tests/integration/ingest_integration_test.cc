@@ -43,6 +43,7 @@ v1::Job Ingest(Cluster& cluster, const std::vector<std::string>& blob_ids) {
   v1::SubmitJobRequest request;
   request.set_kind("ingest");
   request.mutable_params()->PackFrom(params);
+  request.set_queue_unserved(true);  // the worker may not have announced itself yet
   v1::SubmitJobResponse response;
   EXPECT_TRUE(cluster.Jobs()->Submit(cluster.Context().get(), request, &response).ok());
   return cluster.WaitFor(response.job().id(), IsDone, absl::Seconds(60));
@@ -145,6 +146,7 @@ TEST(GroundIntegrationTest, SimulatedSurveyIngestedThenSegmented) {
   v1::SubmitJobRequest request;
   request.set_kind("ground");
   request.mutable_params()->PackFrom(params);
+  request.set_queue_unserved(true);  // the worker may not have announced itself yet
   v1::SubmitJobResponse response;
   ASSERT_TRUE(cluster.Jobs()->Submit(cluster.Context().get(), request, &response).ok());
   v1::Job job = cluster.WaitFor(response.job().id(), IsDone, absl::Seconds(120));

@@ -1,5 +1,5 @@
 // Real gateway and worker processes on loopback: job flow, retries, restarts, cancellation,
-// dependencies, idempotency and fencing.
+// dependencies, idempotency, fencing, and which job kinds the workers serve.
 #include <signal.h>
 
 #include "absl/strings/match.h"
@@ -164,6 +164,7 @@ TEST(JobsIntegrationTest, ResubmitWithTheSameIdempotencyKeyReturnsTheSameJob) {
   v1::SubmitJobRequest request;
   request.set_kind("test.steps");
   request.set_idempotency_key("survey-7-ground");
+  request.set_queue_unserved(true);  // no worker here
   v1::SubmitJobResponse first, second;
   ASSERT_TRUE(cluster.Jobs()->Submit(cluster.Context().get(), request, &first).ok());
   ASSERT_TRUE(cluster.Jobs()->Submit(cluster.Context().get(), request, &second).ok());
@@ -250,6 +251,60 @@ TEST(JobsIntegrationTest, AWorkerWhoseLeaseWasRegrantedCannotWriteOrComplete) {
   EXPECT_TRUE(
       workers->Complete(cluster.Context(Cluster::kWorker).get(), complete, &completed).ok());
   EXPECT_EQ(cluster.Get(job.id()).state(), v1::SUCCEEDED);
+}
+
+TEST(JobsIntegrationTest, AKindNoWorkerServesIsRefusedByName) {
+  Cluster cluster;
+  cluster.StartGateway();
+  cluster.StartWorker("w1");
+  ASSERT_TRUE(cluster.WaitForKind("test.steps"));
+  v1::SubmitJobRequest request;
+  request.set_kind("test.stpes");
+  v1::SubmitJobResponse response;
+  grpc::Status refused = cluster.Jobs()->Submit(cluster.Context().get(), request, &response);
+  EXPECT_EQ(refused.error_code(), grpc::StatusCode::FAILED_PRECONDITION);
+  EXPECT_TRUE(absl::StrContains(refused.error_message(), "no worker serves kind 'test.stpes'"))
+      << refused.error_message();
+  EXPECT_TRUE(absl::StrContains(refused.error_message(), "test.steps")) << refused.error_message();
+  v1::ListJobsRequest list;
+  v1::ListJobsResponse jobs;
+  ASSERT_TRUE(cluster.Jobs()->List(cluster.Context().get(), list, &jobs).ok());
+  EXPECT_EQ(jobs.jobs_size(), 0) << "a refused submission left a job behind";
+}
+
+TEST(JobsIntegrationTest, AKindIsAcceptedOnceAWorkerHasAnnouncedIt) {
+  Cluster cluster;
+  cluster.StartGateway();
+  cluster.StartWorker("w1");
+  ASSERT_TRUE(cluster.WaitForKind("test.steps"))
+      << cluster.ReadLog(cluster.gateway()) << cluster.ReadLog(cluster.worker("w1"));
+  v1::SubmitJobRequest request;
+  request.set_kind("test.steps");
+  v1::SubmitJobResponse response;
+  grpc::Status status = cluster.Jobs()->Submit(cluster.Context().get(), request, &response);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  EXPECT_TRUE(response.job().waiting().empty()) << response.job().waiting();
+  EXPECT_EQ(cluster.WaitFor(response.job().id(), IsDone).state(), v1::SUCCEEDED);
+}
+
+TEST(JobsIntegrationTest, AJobQueuedForAnUnservedKindSaysWhyItWaits) {
+  Cluster cluster;
+  cluster.StartGateway();
+  v1::SubmitJobRequest request;
+  request.set_kind("test.steps");
+  request.set_queue_unserved(true);
+  v1::SubmitJobResponse response;
+  ASSERT_TRUE(cluster.Jobs()->Submit(cluster.Context().get(), request, &response).ok());
+  v1::Job queued = cluster.Get(response.job().id());
+  EXPECT_EQ(queued.state(), v1::QUEUED);
+  EXPECT_TRUE(absl::StrContains(queued.waiting(), "no worker serves test.steps"))
+      << queued.waiting();
+
+  // Once a worker serves the kind the job runs, and a finished job waits for nothing.
+  cluster.StartWorker("w1");
+  v1::Job done = cluster.WaitFor(queued.id(), IsDone);
+  EXPECT_EQ(done.state(), v1::SUCCEEDED);
+  EXPECT_TRUE(done.waiting().empty()) << done.waiting();
 }
 
 }  // namespace

@@ -112,6 +112,7 @@ std::string Line(const Tracked& tracked, size_t id_width) {
   if (job.attempt() > 1 || (job.state() == v1::QUEUED && job.attempt() > 0)) {
     absl::StrAppend(&line, " (attempt ", job.attempt(), " of ", job.max_attempts(), ")");
   }
+  if (!job.waiting().empty()) absl::StrAppend(&line, "  waiting: ", job.waiting());
   return line;
 }
 

@@ -47,6 +47,13 @@ std::string Truncate(const std::string& text, size_t width) {
   return absl::StrCat(line.substr(0, width - 3), "...");
 }
 
+// Where the job is at: its progress while it runs, why it waits while it cannot.
+std::string ProgressColumn(const v1::Job& job) {
+  if (!job.waiting().empty()) return absl::StrCat("waiting: ", job.waiting());
+  // A finished job keeps its last report, which would read as unfinished.
+  return job.state() == v1::RUNNING ? ProgressText(job.progress()) : "";
+}
+
 int ShowJob(const Connection& connection, const std::string& id) {
   std::unique_ptr<v1::JobService::Stub> stub = v1::JobService::NewStub(connection.channel());
   grpc::ClientContext context;
@@ -78,9 +85,7 @@ int ListJobs(const Connection& connection, v1::ListJobsRequest request, int limi
     }
     for (const v1::Job& job : response.jobs()) {
       table.AddRow({job.id(), job.kind(), StateName(job.state()),
-                    absl::StrCat(job.attempt(), "/", job.max_attempts()),
-                    // A finished job keeps its last report, which would read as unfinished.
-                    job.state() == v1::RUNNING ? ProgressText(job.progress()) : "",
+                    absl::StrCat(job.attempt(), "/", job.max_attempts()), ProgressColumn(job),
                     AgeText(job.created_ms(), now_ms), Truncate(job.error(), kErrorWidth)});
       ++listed;
     }
