@@ -50,7 +50,8 @@ services:
     entrypoint: ["scanforge-worker"]
     command:
       - --gateway=gateway:50051
-      - --services=checksum
+      # No --services: every service of the build (ingest, ground, ...); pin a list with
+      # --services=a,b to split services over workers.
       - --concurrency=2
       - --token_file=/run/secrets/worker_token
       - --health_listen=0.0.0.0:50052

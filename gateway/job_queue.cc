@@ -250,9 +250,11 @@ absl::Status JobQueue::CheckServed(const v1::SubmitJobRequest& request) {
   constexpr absl::string_view kAnyway = "; submit with queue_unserved to queue it anyway";
   const std::vector<std::string>& known = options_.known_kinds;
   if (!known.empty() && std::find(known.begin(), known.end(), request.kind()) == known.end()) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "unknown kind '", request.kind(),
-        "' (known: ", KindList(std::set<std::string>(known.begin(), known.end())), ")", kAnyway));
+    // Kinds that live workers announce count as known too (a test worker's, a newer build's).
+    std::set<std::string> listed(known.begin(), known.end());
+    for (const std::string& served : roster_.ServedKinds()) listed.insert(served);
+    return absl::InvalidArgumentError(absl::StrCat("unknown kind '", request.kind(),
+                                                   "' (known: ", KindList(listed), ")", kAnyway));
   }
   return absl::FailedPreconditionError(
       absl::StrCat("no worker serves kind '", request.kind(),

@@ -1,5 +1,8 @@
 include(GoogleTest)
 
+# The helpers of tests/testing (TempDir, ...) are built on scanforge_util: every test links it.
+link_libraries(scanforge_util)
+
 # One binary of unit tests; integration tests start real processes.
 add_executable(unit_tests
   common/auth_test.cc
@@ -44,7 +47,9 @@ add_test(NAME demo COMMAND bash ${CMAKE_SOURCE_DIR}/tools/demo.sh ${CMAKE_BINARY
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/demo-test)
 set_tests_properties(demo PROPERTIES TIMEOUT 300)
 add_subdirectory(formats)
+add_subdirectory(common/cli)
 add_subdirectory(common/raster)
+add_subdirectory(services)
 
 add_executable(survey_test survey/survey_test.cc)
 target_link_libraries(survey_test PRIVATE scanforge_survey GTest::gtest_main)

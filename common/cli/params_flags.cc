@@ -17,8 +17,8 @@ namespace {
 
 using google::protobuf::FieldDescriptor;
 
-absl::Status NotA(const FieldDescriptor& field, absl::string_view value, absl::string_view want) {
-  return absl::InvalidArgumentError(absl::StrCat(field.name(), ": '", value, "' is not ", want));
+absl::Status NotA(absl::string_view value, absl::string_view want) {
+  return absl::InvalidArgumentError(absl::StrCat("'", value, "' is not ", want));
 }
 
 absl::Status SetOne(google::protobuf::Message& message, const FieldDescriptor& field,
@@ -30,7 +30,7 @@ absl::Status SetOne(google::protobuf::Message& message, const FieldDescriptor& f
   switch (field.cpp_type()) {
     case FieldDescriptor::CPPTYPE_DOUBLE:
     case FieldDescriptor::CPPTYPE_FLOAT:
-      if (!ParseNumber(value, &number)) return NotA(field, value, "a number");
+      if (!ParseNumber(value, &number)) return NotA(value, "a number");
       if (field.cpp_type() == FieldDescriptor::CPPTYPE_DOUBLE) {
         repeated ? r.AddDouble(&message, &field, number) : r.SetDouble(&message, &field, number);
       } else {
@@ -42,15 +42,15 @@ absl::Status SetOne(google::protobuf::Message& message, const FieldDescriptor& f
     case FieldDescriptor::CPPTYPE_INT64:
     case FieldDescriptor::CPPTYPE_UINT32:
     case FieldDescriptor::CPPTYPE_UINT64: {
-      if (!ParseNumber(value, &integer)) return NotA(field, value, "an integer");
+      if (!ParseNumber(value, &integer)) return NotA(value, "an integer");
       const bool is_unsigned = field.cpp_type() == FieldDescriptor::CPPTYPE_UINT32 ||
                                field.cpp_type() == FieldDescriptor::CPPTYPE_UINT64;
       const bool is_32 = field.cpp_type() == FieldDescriptor::CPPTYPE_INT32 ||
                          field.cpp_type() == FieldDescriptor::CPPTYPE_UINT32;
-      if (is_unsigned && integer < 0) return NotA(field, value, "0 or more");
+      if (is_unsigned && integer < 0) return NotA(value, "0 or more");
       if (is_32 && (integer > (is_unsigned ? int64_t{UINT32_MAX} : int64_t{INT32_MAX}) ||
                     integer < INT32_MIN)) {
-        return NotA(field, value, "a 32-bit integer");
+        return NotA(value, "a 32-bit integer");
       }
       switch (field.cpp_type()) {
         case FieldDescriptor::CPPTYPE_INT32:
@@ -78,7 +78,7 @@ absl::Status SetOne(google::protobuf::Message& message, const FieldDescriptor& f
       } else if (lower == "false" || lower == "0") {
         b = false;
       } else {
-        return NotA(field, value, "true or false");
+        return NotA(value, "true or false");
       }
       repeated ? r.AddBool(&message, &field, b) : r.SetBool(&message, &field, b);
       return absl::OkStatus();
@@ -90,14 +90,14 @@ absl::Status SetOne(google::protobuf::Message& message, const FieldDescriptor& f
     case FieldDescriptor::CPPTYPE_ENUM: {
       const google::protobuf::EnumValueDescriptor* e =
           field.enum_type()->FindValueByName(absl::AsciiStrToUpper(value));
-      if (e == nullptr) return NotA(field, value, absl::StrCat("a ", field.enum_type()->name()));
+      if (e == nullptr) return NotA(value, absl::StrCat("a ", field.enum_type()->name()));
       repeated ? r.AddEnum(&message, &field, e) : r.SetEnum(&message, &field, e);
       return absl::OkStatus();
     }
     case FieldDescriptor::CPPTYPE_MESSAGE:
       break;
   }
-  return absl::InvalidArgumentError(absl::StrCat(field.name(), ": not settable from text"));
+  return absl::InvalidArgumentError("not settable from text");
 }
 
 const v1::ParamSpec* SpecOf(const FieldDescriptor& field) {
@@ -105,10 +105,9 @@ const v1::ParamSpec* SpecOf(const FieldDescriptor& field) {
   return &field.options().GetExtension(v1::param);
 }
 
-}  // namespace
-
-absl::Status SetFieldFromText(google::protobuf::Message& message, const FieldDescriptor& field,
-                              absl::string_view value) {
+// SetFieldFromText without the field's name in the error, for callers that name it their way.
+absl::Status SetValue(google::protobuf::Message& message, const FieldDescriptor& field,
+                      absl::string_view value) {
   if (!field.is_repeated()) return SetOne(message, field, value);
   message.GetReflection()->ClearField(&message, &field);
   for (absl::string_view item : absl::StrSplit(value, ',', absl::SkipEmpty())) {
@@ -117,6 +116,15 @@ absl::Status SetFieldFromText(google::protobuf::Message& message, const FieldDes
     }
   }
   return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::Status SetFieldFromText(google::protobuf::Message& message, const FieldDescriptor& field,
+                              absl::string_view value) {
+  absl::Status s = SetValue(message, field, value);
+  if (s.ok()) return s;
+  return absl::InvalidArgumentError(absl::StrCat(field.name(), ": ", s.message()));
 }
 
 absl::Status ApplyDeclaredDefaults(google::protobuf::Message& params) {
@@ -150,12 +158,14 @@ absl::Status BindParamsFlags(FlagSet& flags, google::protobuf::Message& params) 
         absl::StatusOr<std::string> text =
             ReadFileToString(std::string(path), absl::StrCat("--", name));
         if (!text.ok()) return text.status();
-        return SetFieldFromText(params, *field, *text);
+        absl::Status s = SetValue(params, *field, *text);
+        if (!s.ok()) return absl::InvalidArgumentError(absl::StrCat("--", name, ": ", s.message()));
+        return s;
       };
     } else {
       flag.value_name = spec->unit().empty() ? (field->is_repeated() ? "A,B" : "V") : spec->unit();
       flag.set = [&params, field, name](absl::string_view value) -> absl::Status {
-        absl::Status s = SetFieldFromText(params, *field, value);
+        absl::Status s = SetValue(params, *field, value);
         if (!s.ok()) return absl::InvalidArgumentError(absl::StrCat("--", name, ": ", s.message()));
         return s;
       };

@@ -41,8 +41,8 @@ spec:
           command: ["scanforge-worker"]
           args:
             - --gateway=scanforge-gateway:50051
-            # The services this worker hosts (comma-separated), and jobs run at once.
-            - --services=checksum
+            # Without --services the worker hosts every service of the build; add
+            # --services=a,b to split services over Deployments. Jobs run at once:
             - --concurrency=2
             - --token_file=/run/secrets/worker_token
             - --health_listen=0.0.0.0:50052

@@ -41,23 +41,16 @@ absl::StatusOr<CandidateTile> ReadScratch(const std::string& path, int64_t& byte
 
 absl::StatusOr<std::unique_ptr<CandidateCache>> CandidateCache::Create(
     const std::string& scratch_dir, int64_t capacity_bytes, int halo_cells) {
-  std::error_code error;
-  std::filesystem::create_directories(scratch_dir, error);
-  if (error) {
-    return absl::UnavailableError(
-        absl::StrCat("scratch directory ", scratch_dir, ": ", error.message()));
-  }
+  absl::StatusOr<ScopedDirectory> dir = ScopedDirectory::Create(scratch_dir);
+  if (!dir.ok()) return dir.status();
   return std::unique_ptr<CandidateCache>(
-      new CandidateCache(scratch_dir, capacity_bytes, std::max(1, halo_cells)));
+      new CandidateCache(*std::move(dir), capacity_bytes, std::max(1, halo_cells)));
 }
 
-CandidateCache::~CandidateCache() {
-  std::error_code ignored;
-  std::filesystem::remove_all(dir_, ignored);
-}
+CandidateCache::~CandidateCache() = default;
 
 std::string CandidateCache::PathOf(const Key& key) const {
-  return absl::StrCat(dir_, "/", key.tile.tx, "_", key.tile.ty, "_", key.part, ".cand");
+  return absl::StrCat(dir_.path(), "/", key.tile.tx, "_", key.tile.ty, "_", key.part, ".cand");
 }
 
 std::list<CandidateCache::Key>& CandidateCache::LruOf(const Key& key) {

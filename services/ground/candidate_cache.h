@@ -9,6 +9,7 @@
 
 #include "absl/status/statusor.h"
 #include "absl/synchronization/mutex.h"
+#include "common/util/scoped_directory.h"
 #include "services/ground/candidate_tile.h"
 
 namespace scanforge {
@@ -69,7 +70,7 @@ class CandidateCache {
     std::list<Key>::iterator lru;
   };
 
-  CandidateCache(std::string dir, int64_t capacity, int halo_cells)
+  CandidateCache(ScopedDirectory dir, int64_t capacity, int halo_cells)
       : dir_(std::move(dir)), capacity_(capacity), halo_cells_(halo_cells) {}
   std::string PathOf(const Key& key) const;
   void Insert(const Key& key, std::shared_ptr<const CandidateTile> tile)
@@ -79,7 +80,7 @@ class CandidateCache {
   void Touch(const Key& key, Entry& entry) ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_);
   absl::Status Evict() ABSL_EXCLUSIVE_LOCKS_REQUIRED(mu_);
 
-  const std::string dir_;
+  const ScopedDirectory dir_;
   const int64_t capacity_;
   const int halo_cells_;
   mutable absl::Mutex mu_;

@@ -11,15 +11,10 @@
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
+#include "common/util/numbers.h"
 
 namespace scanforge {
 namespace {
-
-bool ParseNumber(absl::string_view text, double* out) {
-  text = absl::StripAsciiWhitespace(text);
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), *out);
-  return error == std::errc() && end == text.data() + text.size() && std::isfinite(*out);
-}
 
 absl::StatusOr<OriginTable> ParseJson(absl::string_view text, absl::string_view source) {
   google::protobuf::Struct object;

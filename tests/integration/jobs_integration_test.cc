@@ -259,12 +259,21 @@ TEST(JobsIntegrationTest, AKindNoWorkerServesIsRefusedByName) {
   cluster.StartWorker("w1");
   ASSERT_TRUE(cluster.WaitForKind("test.steps"));
   v1::SubmitJobRequest request;
-  request.set_kind("test.stpes");
+  // A kind of this build (the gateway knows every service's) that no running worker serves.
+  request.set_kind("ground");
   v1::SubmitJobResponse response;
   grpc::Status refused = cluster.Jobs()->Submit(cluster.Context().get(), request, &response);
   EXPECT_EQ(refused.error_code(), grpc::StatusCode::FAILED_PRECONDITION);
-  EXPECT_TRUE(absl::StrContains(refused.error_message(), "no worker serves kind 'test.stpes'"))
+  EXPECT_TRUE(absl::StrContains(refused.error_message(), "no worker serves kind 'ground'"))
       << refused.error_message();
+  EXPECT_TRUE(absl::StrContains(refused.error_message(), "test.steps")) << refused.error_message();
+  // A typo is no kind at all: INVALID_ARGUMENT, listing the known kinds and the served ones.
+  request.set_kind("test.stpes");
+  refused = cluster.Jobs()->Submit(cluster.Context().get(), request, &response);
+  EXPECT_EQ(refused.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_TRUE(absl::StrContains(refused.error_message(), "unknown kind 'test.stpes'"))
+      << refused.error_message();
+  EXPECT_TRUE(absl::StrContains(refused.error_message(), "ground")) << refused.error_message();
   EXPECT_TRUE(absl::StrContains(refused.error_message(), "test.steps")) << refused.error_message();
   v1::ListJobsRequest list;
   v1::ListJobsResponse jobs;

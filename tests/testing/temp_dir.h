@@ -1,28 +1,20 @@
 #ifndef SCANFORGE_TESTS_TESTING_TEMP_DIR_H_
 #define SCANFORGE_TESTS_TESTING_TEMP_DIR_H_
 
-#include <cstdlib>
-#include <filesystem>
 #include <string>
+
+#include "common/util/scoped_directory.h"
 
 namespace scanforge {
 
 // A fresh directory, removed with everything in it when the test ends.
 class TempDir {
  public:
-  TempDir() {
-    std::string pattern =
-        (std::filesystem::temp_directory_path() / "scanforge-test-XXXXXX").string();
-    path_ = mkdtemp(pattern.data());
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  const std::string& path() const { return path_; }
+  TempDir() : dir_(*ScopedDirectory::CreateTemporary("scanforge-test-")) {}
+  const std::string& path() const { return dir_.path(); }
 
  private:
-  std::string path_;
+  ScopedDirectory dir_;
 };
 
 }  // namespace scanforge

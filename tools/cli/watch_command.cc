@@ -28,6 +28,7 @@ std::string EventLine(const v1::JobEvent& event) {
     absl::StrAppend(&line, "  ", progress);
   }
   if (!job.progress().message().empty()) absl::StrAppend(&line, ": ", job.progress().message());
+  if (!job.waiting().empty()) absl::StrAppend(&line, "  waiting: ", job.waiting());
   return line;
 }
 

@@ -16,6 +16,7 @@
 #include "common/util/ids.h"
 #include "common/util/json.h"
 #include "common/util/memory.h"
+#include "common/util/scoped_directory.h"
 #include "services/ground/analysis/deviation_map.h"
 
 namespace scanforge {
@@ -33,28 +34,18 @@ class Staging {
     std::error_code error;
     fs::create_directories(out_dir, error);
     if (error) return absl::UnavailableError(absl::StrCat(out_dir, ": ", error.message()));
+    absl::StatusOr<ScopedDirectory> dir = ScopedDirectory::Create(
+        (fs::path(out_dir) /
+         absl::StrCat(".ground-", NewSortableId("", absl::ToUnixMillis(absl::Now()))))
+            .string());
+    if (!dir.ok()) return dir.status();
     Staging staging;
     staging.out_ = out_dir;
-    staging.dir_ = (fs::path(out_dir) /
-                    absl::StrCat(".ground-", NewSortableId("", absl::ToUnixMillis(absl::Now()))))
-                       .string();
-    fs::create_directories(staging.dir_, error);
-    if (error) return absl::UnavailableError(absl::StrCat(staging.dir_, ": ", error.message()));
+    staging.dir_ = *std::move(dir);
     return staging;
   }
-  Staging() = default;
-  Staging(Staging&& other) noexcept : out_(std::move(other.out_)), dir_(std::move(other.dir_)) {
-    other.dir_.clear();
-  }
-  ~Staging() {
-    if (dir_.empty()) return;
-    std::error_code ignored;
-    fs::remove_all(dir_, ignored);
-  }
 
-  std::string Path(absl::string_view name) const {
-    return (fs::path(dir_) / std::string(name)).string();
-  }
+  std::string Path(absl::string_view name) const { return dir_.Path(name); }
   std::string ScratchDir() const { return Path("scratch"); }
 
   absl::Status Write(absl::string_view name, absl::string_view bytes) {
@@ -80,7 +71,7 @@ class Staging {
 
  private:
   std::string out_;
-  std::string dir_;
+  ScopedDirectory dir_;
   std::vector<std::string> files_;
 };
 

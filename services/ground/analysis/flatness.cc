@@ -14,17 +14,10 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
+#include "common/util/numbers.h"
 
 namespace scanforge {
 namespace {
-
-bool ParseNumber(absl::string_view text, double* out) {
-  text = absl::StripAsciiWhitespace(text);
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  if (text.empty()) return false;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), *out);
-  return error == std::errc() && end == text.data() + text.size() && std::isfinite(*out);
-}
 
 // Splits a CSV line into stripped fields.
 std::vector<absl::string_view> SplitFields(absl::string_view line) {

@@ -1,0 +1,162 @@
+// The one list of services: every definition complete, every parameter declared once in its
+// .proto (name, default, doc) and agreeing with the options struct the service builds from it.
+#include <google/protobuf/descriptor.h>
+#include <google/protobuf/dynamic_message.h>
+
+#include <fstream>
+#include <regex>
+#include <set>
+#include <string>
+
+#include "absl/strings/str_split.h"
+#include "common/cli/params_flags.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "scanforge/v1/options.pb.h"
+#include "services/all_services.h"
+#include "services/ground/adapter/ground_job.h"
+#include "services/ingest/ingest.h"
+
+namespace scanforge {
+namespace {
+
+using ::testing::IsEmpty;
+using ::testing::UnorderedElementsAreArray;
+
+TEST(AllServicesTest, EveryKindHasAHandlerAndFullyDeclaredParams) {
+  const ServiceRegistry& registry = AllServices();
+  ASSERT_FALSE(registry.services().empty());
+  for (const ServiceDefinition& service : registry.services()) {
+    EXPECT_FALSE(service.summary.empty()) << service.name;
+    ASSERT_FALSE(service.kinds.empty()) << service.name;
+    for (const JobKind& kind : service.kinds) {
+      ASSERT_NE(kind.params, nullptr) << kind.kind;
+      EXPECT_TRUE(kind.run) << kind.kind;
+      for (int i = 0; i < kind.params->field_count(); ++i) {
+        const google::protobuf::FieldDescriptor& field = *kind.params->field(i);
+        ASSERT_TRUE(field.options().HasExtension(v1::param))
+            << kind.params->full_name() << "." << field.name() << " has no (param) option";
+        EXPECT_FALSE(field.options().GetExtension(v1::param).doc().empty())
+            << kind.params->full_name() << "." << field.name() << " has no doc";
+      }
+      // Every declared default parses as its field's type.
+      google::protobuf::DynamicMessageFactory factory;
+      std::unique_ptr<google::protobuf::Message> params(factory.GetPrototype(kind.params)->New());
+      EXPECT_TRUE(cli::ApplyDeclaredDefaults(*params).ok()) << kind.kind;
+    }
+  }
+}
+
+TEST(AllServicesTest, RegistryRefusesDuplicates) {
+  const auto noop = [](JobContext&) { return absl::OkStatus(); };
+  const google::protobuf::Descriptor* params = v1::ParamSpec::descriptor();
+  EXPECT_FALSE(ServiceRegistry::Create({{.name = "a", .summary = "", .kinds = {}},
+                                        {.name = "a", .summary = "", .kinds = {}}})
+                   .ok());
+  EXPECT_FALSE(
+      ServiceRegistry::Create(
+          {{.name = "a", .summary = "", .kinds = {{.kind = "k", .params = params, .run = noop}}},
+           {.name = "b", .summary = "", .kinds = {{.kind = "k", .params = params, .run = noop}}}})
+          .ok());
+  absl::StatusOr<ServiceRegistry> ok = ServiceRegistry::Create(
+      {{.name = "a", .summary = "", .kinds = {{.kind = "k", .params = params, .run = noop}}}});
+  ASSERT_TRUE(ok.ok());
+  EXPECT_FALSE(ok->KindsOf({"nope"}).ok());
+  EXPECT_EQ(*ok->KindsOf({}), std::vector<std::string>{"k"});
+}
+
+// The declared defaults of GroundParams give the options an empty message gives (0 = default).
+TEST(ParamDefaultsTest, GroundParamsAgreeWithGroundJobOptions) {
+  v1::GroundParams declared;
+  ASSERT_TRUE(cli::ApplyDeclaredDefaults(declared).ok());
+  absl::StatusOr<GroundJobOptions> a = GroundJobOptionsFromParams(declared);
+  absl::StatusOr<GroundJobOptions> b = GroundJobOptionsFromParams(v1::GroundParams());
+  ASSERT_TRUE(a.ok()) << a.status();
+  ASSERT_TRUE(b.ok()) << b.status();
+  const GroundOptions& x = a->segmentation;
+  const GroundOptions& y = b->segmentation;
+  EXPECT_EQ(x.virtual_points.auto_band, y.virtual_points.auto_band);
+  EXPECT_DOUBLE_EQ(x.virtual_points.band_width_deg, y.virtual_points.band_width_deg);
+  EXPECT_DOUBLE_EQ(x.virtual_points.beta, y.virtual_points.beta);
+  EXPECT_DOUBLE_EQ(x.virtual_point_filter.max_slope, y.virtual_point_filter.max_slope);
+  EXPECT_DOUBLE_EQ(x.voxel_size, y.voxel_size);
+  EXPECT_DOUBLE_EQ(x.normal_radius, y.normal_radius);
+  EXPECT_DOUBLE_EQ(x.normal_nu, y.normal_nu);
+  EXPECT_DOUBLE_EQ(x.grow_radius, y.grow_radius);
+  EXPECT_DOUBLE_EQ(x.range_noise, y.range_noise);
+  EXPECT_DOUBLE_EQ(x.range_noise_per_m, y.range_noise_per_m);
+  EXPECT_DOUBLE_EQ(x.grid_resolution, y.grid_resolution);
+  EXPECT_EQ(x.threads, y.threads);
+  EXPECT_EQ(x.tile_cache_bytes, y.tile_cache_bytes);
+  EXPECT_DOUBLE_EQ(a->fill.gaps.max_hole_area_m2, b->fill.gaps.max_hole_area_m2);
+  EXPECT_DOUBLE_EQ(a->deviation_window_m, b->deviation_window_m);
+  EXPECT_DOUBLE_EQ(a->regions.tolerance_m, b->regions.tolerance_m);
+  EXPECT_EQ(a->classified_las, b->classified_las);
+  EXPECT_EQ(a->ground_e57, b->ground_e57);
+  // And both are the algorithm's own defaults.
+  const GroundOptions thesis;
+  EXPECT_DOUBLE_EQ(x.voxel_size, thesis.voxel_size);
+  EXPECT_DOUBLE_EQ(x.grow_radius, thesis.grow_radius);
+  EXPECT_DOUBLE_EQ(x.virtual_point_filter.max_slope, thesis.virtual_point_filter.max_slope);
+}
+
+TEST(ParamDefaultsTest, IngestParamsAgreeWithIngestOptions) {
+  v1::IngestParams declared;
+  ASSERT_TRUE(cli::ApplyDeclaredDefaults(declared).ok());
+  absl::StatusOr<IngestOptions> a = IngestOptionsFromParams(declared, {});
+  absl::StatusOr<IngestOptions> b = IngestOptionsFromParams(v1::IngestParams(), {});
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_DOUBLE_EQ(a->tiling.tile_size, b->tiling.tile_size);
+  EXPECT_DOUBLE_EQ(a->tiling.tile_size, IngestOptions().tiling.tile_size);
+  EXPECT_EQ(a->name, b->name);
+}
+
+TEST(ParamDefaultsTest, OutOfRangeValuesNameTheField) {
+  v1::GroundParams params;
+  params.set_threads(1000);
+  absl::StatusOr<GroundJobOptions> options = GroundJobOptionsFromParams(params);
+  ASSERT_FALSE(options.ok());
+  EXPECT_THAT(options.status().message(), ::testing::HasSubstr("threads"));
+  v1::IngestParams ingest;
+  ingest.set_tile_size(0.1);
+  EXPECT_THAT(IngestOptionsFromParams(ingest, {}).status().message(),
+              ::testing::HasSubstr("tile_size"));
+}
+
+// The deployments run every service: a worker whose --services pins a list must list them all.
+std::set<std::string> PinnedServices(const std::string& path) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in) << "cannot read " << path;
+  // Comments may mention --services; only the lines that run count.
+  std::string content, line;
+  while (std::getline(in, line)) {
+    const size_t start = line.find_first_not_of(" \t");
+    if (start != std::string::npos && line[start] == '#') continue;
+    content += line + "\n";
+  }
+  std::set<std::string> pinned;
+  const std::regex flag(R"(--services[= ]\"?([A-Za-z0-9_,.-]+))");
+  for (auto it = std::sregex_iterator(content.begin(), content.end(), flag);
+       it != std::sregex_iterator(); ++it) {
+    for (absl::string_view name : absl::StrSplit((*it)[1].str(), ',', absl::SkipEmpty())) {
+      pinned.emplace(name);
+    }
+    pinned.insert("<pinned>");
+  }
+  return pinned;
+}
+
+TEST(DeploymentsTest, ComposeAndKubernetesWorkersRunEveryService) {
+  std::set<std::string> expected = {"<pinned>"};
+  for (const std::string& name : AllServices().service_names()) expected.insert(name);
+  for (const char* file : {"deploy/docker-compose.yml", "deploy/k8s/worker-deployment.yaml"}) {
+    const std::set<std::string> pinned =
+        PinnedServices(std::string(SCANFORGE_SOURCE_DIR) + "/" + file);
+    // No --services at all: the worker's default, every service.
+    if (pinned.empty()) continue;
+    EXPECT_THAT(pinned, UnorderedElementsAreArray(expected)) << file;
+  }
+}
+
+}  // namespace
+}  // namespace scanforge
