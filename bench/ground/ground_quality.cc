@@ -13,6 +13,7 @@
 #include "common/survey/survey_reader.h"
 #include "common/survey/survey_writer.h"
 #include "common/util/clock.h"
+#include "services/ground/point_spacing.h"
 #include "tools/simulate/labels.h"
 
 namespace scanforge {
@@ -349,7 +350,8 @@ absl::StatusOr<simulate::SurveyResult> SimulateIntoStore(const simulate::SurveyO
 
 absl::StatusOr<GroundQuality> EvaluateGround(const simulate::SurveyOptions& scene,
                                              const GroundOptions& options,
-                                             const std::string& work_dir, bool keep_lost) {
+                                             const std::string& work_dir, bool keep_lost,
+                                             bool derive_lengths) {
   std::filesystem::create_directories(work_dir);
   GroundQuality quality;
   absl::StatusOr<std::unique_ptr<RocksDatabase>> db =
@@ -366,8 +368,17 @@ absl::StatusOr<GroundQuality> EvaluateGround(const simulate::SurveyOptions& scen
 
   absl::StatusOr<SurveyReader> reader = SurveyReader::Open(&store, "quality");
   if (!reader.ok()) return reader.status();
+  quality.options = options;
+  if (derive_lengths) {
+    absl::StatusOr<DerivedLengths> lengths = DeriveLengths(*reader, options.virtual_points);
+    if (!lengths.ok()) return lengths.status();
+    quality.options.voxel_size = lengths->voxel_size;
+    quality.options.normal_radius = lengths->normal_radius;
+    quality.options.grow_radius = lengths->grow_radius;
+    quality.options.grid_resolution = lengths->grid_resolution;
+  }
   absl::StatusOr<std::unique_ptr<GroundSegmentation>> segmentation =
-      GroundSegmentation::Create(&*reader, options, work_dir + "/scratch");
+      GroundSegmentation::Create(&*reader, quality.options, work_dir + "/scratch");
   if (!segmentation.ok()) return segmentation.status();
   start = std::chrono::steady_clock::now();
   const std::string grid_path = work_dir + "/lowest.f32";

@@ -93,6 +93,7 @@ struct GroundQuality {
   };
   std::vector<LostPoint> lost;
   double ingest_seconds = 0, segment_seconds = 0, classify_seconds = 0;
+  GroundOptions options;  // as run
 };
 
 // Simulates `scene` into survey `survey_id` of `store`, committed, each point's simulator label
@@ -102,10 +103,13 @@ absl::StatusOr<simulate::SurveyResult> SimulateIntoStore(const simulate::SurveyO
                                                          const std::string& survey_id);
 
 // Simulates `scene` into a survey in a store under `work_dir` (the truth label of each point in
-// its classification column), segments it with `options` and scores it.
+// its classification column), segments it with `options` and scores it. With derive_lengths the
+// voxel, the radii and the grid cell follow the survey's spacing (DeriveLengths), as the job's
+// defaults do; `lengths` then says what they were.
 absl::StatusOr<GroundQuality> EvaluateGround(const simulate::SurveyOptions& scene,
                                              const GroundOptions& options,
-                                             const std::string& work_dir, bool keep_lost = false);
+                                             const std::string& work_dir, bool keep_lost = false,
+                                             bool derive_lengths = false);
 
 // The scene the quality tests and the bench share: the default warehouse (bumps, joints,
 // mezzanine, dock with a truck bed, racks, clutter, moving objects) in a hall of the given size,

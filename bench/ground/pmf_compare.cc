@@ -80,6 +80,11 @@ ABSL_FLAG(std::string, exact_voxels_mm, "200,100,50,25,10",
           "0 means every point. Empty: no exact runs.");
 ABSL_FLAG(int32_t, timeout_s, 300, "Wall-clock limit of one PMF run, seconds.");
 ABSL_FLAG(bool, ours, true, "Also run our segmentation (EvaluateGround) on the same scene.");
+ABSL_FLAG(bool, derive_lengths, true,
+          "Our voxel, radii and grid from the survey's spacing, as the job's defaults.");
+ABSL_FLAG(double, max_floor_slope, 0.02,
+          "Our GroundOptions::max_floor_slope (0.02: I_max, the thesis).");
+ABSL_FLAG(double, max_floor_step, 0.03, "Our GroundOptions::max_floor_step, m.");
 ABSL_FLAG(int64_t, tile_cache_mib, 768, "GroundOptions::tile_cache_bytes for our run, MiB.");
 ABSL_FLAG(std::string, work_dir, "",
           "Where the PCD files, the tool's logs and our store go (replaced if present). Empty: a "
@@ -553,10 +558,14 @@ int Main(int argc, char** argv) {
     options.threads = absl::GetFlag(FLAGS_threads);
     options.tile_cache_bytes = absl::GetFlag(FLAGS_tile_cache_mib) << 20;
     std::fprintf(stderr, "  ours: simulate, tile, segment ...\n");
-    absl::StatusOr<GroundQuality> quality = EvaluateGround(scene, options, dir + "/ours");
+    options.max_floor_slope = absl::GetFlag(FLAGS_max_floor_slope);
+    options.max_floor_step = absl::GetFlag(FLAGS_max_floor_step);
+    absl::StatusOr<GroundQuality> quality =
+        EvaluateGround(scene, options, dir + "/ours", false, absl::GetFlag(FLAGS_derive_lengths));
     Row row;
     row.method = "ours";
-    row.resolution = absl::StrFormat("%g mm voxel", options.voxel_size * 1e3);
+    row.resolution = absl::StrFormat("%g mm voxel, tau %g m", quality->options.voxel_size * 1e3,
+                                     quality->options.grow_radius);
     if (!quality.ok()) {
       row.seconds = "failed";
       row.note = quality.status().ToString();

@@ -7,6 +7,7 @@ add_library(scanforge_ground STATIC
   ground_options.cc
   ground_segmentation.cc
   normal_filter.cc
+  point_spacing.cc
   region_grow.cc
   virtual_point_filter.cc
   virtual_points.cc

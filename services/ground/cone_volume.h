@@ -1,6 +1,7 @@
 #ifndef SCANFORGE_SERVICES_GROUND_CONE_VOLUME_H_
 #define SCANFORGE_SERVICES_GROUND_CONE_VOLUME_H_
 
+#include <algorithm>
 #include <vector>
 
 #include "services/ground/virtual_points.h"
@@ -8,11 +9,21 @@
 namespace scanforge {
 
 // Phase 3's volume V = ∩ V_i (thesis 3.6, 3.7): a point is kept when, for every inlier virtual
-// point g_i, |z - g_iz| <= η_i / 2 + I_max d_i(x, y). Testing every cone for every point would
-// cost O(stations) per point, so a region first keeps only the cones that can bound it.
+// point g_i, |z - g_iz| <= η_i / 2 + rise(d_i(x, y)). The thesis's rise is I_max d; ours also
+// lets the floor climb a ramp: rise(d) = min(s d, I_max d + R), ramps of slope up to s
+// (max_floor_slope) lifting it by at most R (max_ramp_rise) on top of the overall I_max. With
+// s = I_max or R = 0 it is the thesis's cone. Testing every cone for every point would cost
+// O(stations) per point, so a region first keeps only the cones that can bound it.
 class ConeVolume {
  public:
-  ConeVolume(const std::vector<VirtualPoint>& inliers, double max_slope);
+  struct Slopes {
+    double max_slope = 0.02;    // I_max
+    double floor_slope = 0.02;  // s >= I_max
+    double ramp_rise = 0;       // R, m
+    // Nondecreasing in d, which the region pruning relies on.
+    double Rise(double d) const { return std::min(floor_slope * d, max_slope * d + ramp_rise); }
+  };
+  ConeVolume(const std::vector<VirtualPoint>& inliers, Slopes slopes);
 
   // The cones that decide V over one axis-aligned rectangle.
   class Region {
@@ -28,7 +39,7 @@ class ConeVolume {
       double x, y, z, half_eta;
     };
     std::vector<Cone> cones_;
-    double max_slope_ = 0;
+    Slopes slopes_;
   };
 
   // Every cone that gives the lowest upper or the highest lower bound somewhere in
@@ -37,7 +48,7 @@ class ConeVolume {
 
  private:
   std::vector<Region::Cone> cones_;
-  double max_slope_;
+  Slopes slopes_;
 };
 
 }  // namespace scanforge

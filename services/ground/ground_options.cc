@@ -49,6 +49,15 @@ absl::Status GroundOptions::Validate() const {
   if (!(range_noise_per_m >= 0 && range_noise_per_m <= 0.01)) {
     return absl::InvalidArgumentError("range_noise_per_m: must be in [0, 0.01]");
   }
+  if (!(max_floor_slope >= 0 && max_floor_slope <= 1)) {
+    return absl::InvalidArgumentError("max_floor_slope: must be in [0, 1]");
+  }
+  if (!(max_floor_step > 0 && max_floor_step <= 1)) {
+    return absl::InvalidArgumentError("max_floor_step: must be in (0, 1] m");
+  }
+  if (!(max_ramp_rise >= 0 && max_ramp_rise <= 20)) {
+    return absl::InvalidArgumentError("max_ramp_rise: must be in [0, 20] m");
+  }
   if (normal_nu < 1) return absl::InvalidArgumentError("nu: must be >= 1 (thesis: ν > 1)");
   if (normal_min_neighbours < 3) {
     return absl::InvalidArgumentError("normal_min_neighbours: a plane needs at least 3 points");

@@ -1,6 +1,7 @@
 #ifndef SCANFORGE_SERVICES_GROUND_GROUND_OPTIONS_H_
 #define SCANFORGE_SERVICES_GROUND_GROUND_OPTIONS_H_
 
+#include <algorithm>
 #include <cstdint>
 
 #include "absl/status/status.h"
@@ -16,6 +17,19 @@ struct GroundOptions {
   VirtualPointOptions virtual_points;
   // Phase 2 (§3.3.1): outlier removal; max_slope is I_max = 0.02.
   VirtualPointFilterOptions virtual_point_filter;
+
+  // Ramps, dock levellers, gutters' flanks (ours; chapter 4 "makes no assumption about the
+  // maximal allowed slope of the ground"). I_max stays the thesis's test between stations
+  // (phase 2) and the floor's overall rise between them; on top of it the floor may climb
+  // ramps as steep as max_floor_slope by up to max_ramp_rise (phase 3's cones), the normal filter
+  // keeps surfaces within atan(max(ν I_max, 2 max_floor_slope)) of level, and the region grow
+  // steps to a point when the step is no steeper than max_floor_slope and no higher than
+  // max_floor_step: pallets, boxes, beams, truck beds and decks stand on faces far higher than
+  // that. max_floor_slope = I_max (the default) gives the thesis's method; 0.15 takes 15 % ramps
+  // but costs precision on clutter (services/ground/README.md has the figures).
+  double max_floor_slope = 0.02;
+  double max_floor_step = 0.03;
+  double max_ramp_rise = 0.5;
 
   // Phase 3 (§3.3.2): points inside the double cones are kept and merged into cubic voxels of
   // this edge (the thesis's 5 mm down-sampling); each voxel becomes its centroid.
@@ -62,6 +76,8 @@ struct GroundOptions {
   int64_t tile_cache_bytes = int64_t{768} << 20;
 
   double max_slope() const { return virtual_point_filter.max_slope; }
+  // The slope the floor may have locally (phases 3-5): never below I_max.
+  double floor_slope() const { return std::max(max_floor_slope, max_slope()); }
   absl::Status Validate() const;
 };
 

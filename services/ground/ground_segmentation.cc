@@ -235,7 +235,7 @@ TileClasses ClassifyVoxels(const TileWindow& window, const GroundTiles& tiles,
     if (foot[TileWindow::kCenter][i]) {
       v.foot = static_cast<uint32_t>(classes.feet.size());
       classes.feet.push_back(
-          FitFloor(window, i, options.wall_foot_floor_radius, options.max_slope(),
+          FitFloor(window, i, options.wall_foot_floor_radius, options.floor_slope(),
                    [&](int slot, uint32_t j) { return ground(slot, j) && !foot[slot][j]; }));
     }
     classes.voxels[i] = v;
@@ -332,7 +332,10 @@ absl::Status GroundSegmentation::FindVirtualPoints(GroundResult& result) {
     result.warnings.push_back(absl::StrCat("virtual point of scan ", removed.point.scan, " '",
                                            removed.point.scan_name, "' removed: ", removed.reason));
   }
-  volume_ = std::make_unique<ConeVolume>(result.selection.inliers, options_.max_slope());
+  volume_ = std::make_unique<ConeVolume>(result.selection.inliers,
+                                         ConeVolume::Slopes{.max_slope = options_.max_slope(),
+                                                            .floor_slope = options_.floor_slope(),
+                                                            .ramp_rise = options_.max_ramp_rise});
   return absl::OkStatus();
 }
 
@@ -399,7 +402,8 @@ absl::Status GroundSegmentation::FilterNormals(const GroundMonitor& monitor, Gro
   PhaseTimer timer(phase);
   NormalFilterOptions options;
   options.radius = options_.normal_radius;
-  options.max_angle_rad = std::atan(options_.normal_nu * options_.max_slope());
+  options.max_angle_rad =
+      std::atan(std::max(options_.normal_nu * options_.max_slope(), 2 * options_.max_floor_slope));
   options.min_neighbours = options_.normal_min_neighbours;
   options.crease_margin = options_.normal_crease_margin;
   std::atomic<uint64_t> kept{0}, dropped{0}, without{0}, creases{0};
@@ -454,7 +458,8 @@ absl::Status GroundSegmentation::GrowGround(const GroundMonitor& monitor, Ground
   for (const auto& state : tiles_.all()) kept += state->keep.Count();
   RegionGrowOptions options;
   options.radius = options_.grow_radius;
-  options.max_slope = options_.max_slope();
+  options.max_slope = options_.floor_slope();
+  options.max_step = options_.max_floor_step;
   options.threads = options_.threads;
   options.check_stop = monitor.check_stop;
   options.progress = [&](uint64_t members) {

@@ -10,12 +10,12 @@
 #include "absl/status/statusor.h"
 #include "absl/types/span.h"
 #include "common/raster/grid_file.h"
+#include "common/raster/height_grid.h"
 #include "common/survey/survey_reader.h"
 #include "services/ground/candidate_cache.h"
 #include "services/ground/cone_volume.h"
 #include "services/ground/ground_options.h"
 #include "services/ground/ground_tiles.h"
-#include "common/raster/height_grid.h"
 #include "services/ground/region_grow.h"
 
 namespace scanforge {

@@ -6,6 +6,7 @@
 
 #include <google/protobuf/util/json_util.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -92,6 +93,35 @@ TEST_F(GroundJobTest, WritesEveryDeliverable) {
   EXPECT_GT(report->ground_points(), report->survey_points() / 20);
   EXPECT_EQ(report->phases_size(), 5);
   EXPECT_EQ(report->virtual_points_size(), static_cast<int>(survey->record().scan_count()));
+  // Every length left to the spacing was derived from it: the grow step reaches the rings at
+  // the far edge of every station's cell (2.5 x the widest ring spacing), the voxel a tenth.
+  const v1::GroundLengths& lengths = report->lengths();
+  EXPECT_EQ(lengths.derived_size(), 4);
+  ASSERT_EQ(lengths.scans_size(), static_cast<int>(survey->record().scan_count()));
+  double widest = 0;
+  for (const v1::GroundScanSpacing& scan : lengths.scans()) {
+    // The simulator writes gridded scans: 2π / columns = its 3 mrad step (rounded to close the
+    // circle), the tripod 1.5 m over the floor; each reaches 3/4 of the way to its nearest
+    // neighbour.
+    EXPECT_TRUE(scan.step_from_grid());
+    EXPECT_NEAR(scan.step_mrad(), 3, 0.01);
+    EXPECT_NEAR(scan.scanner_height_m(), 1.5, 0.02);
+    double nearest = 1e9;
+    const v1::ScanRecord self = *survey->Scan(scan.scan());
+    for (uint32_t j = 0; j < survey->record().scan_count(); ++j) {
+      const v1::ScanRecord other = *survey->Scan(j);
+      const double d = std::hypot(self.origin().x() - other.origin().x(),
+                                  self.origin().y() - other.origin().y());
+      if (j != scan.scan()) nearest = std::min(nearest, d);
+    }
+    EXPECT_NEAR(scan.reach_m(), 0.75 * nearest, 1e-9);
+    const double h = scan.scanner_height_m(), rho = scan.reach_m();
+    EXPECT_NEAR(scan.ring_spacing_m(), (rho * rho + h * h) * scan.step_mrad() * 1e-3 / h, 1e-9);
+    widest = std::max(widest, scan.ring_spacing_m());
+  }
+  EXPECT_NEAR(lengths.grow_radius(), std::clamp(2.5 * widest, 0.05, 1.0), 1e-9);
+  EXPECT_EQ(lengths.normal_radius(), lengths.grow_radius());
+  EXPECT_NEAR(lengths.voxel_size(), lengths.grow_radius() / 10, 0.0005);
 
   // The report on disk is the report returned.
   v1::GroundReport parsed;

@@ -15,6 +15,7 @@
 #include "services/ground/cone_volume.h"
 #include "services/ground/ground_segmentation.h"
 #include "services/ground/normal_filter.h"
+#include "services/ground/point_spacing.h"
 #include "services/ground/region_grow.h"
 #include "services/ground/tile_window.h"
 #include "services/ground/voxel_downsampler.h"
@@ -61,9 +62,21 @@ absl::StatusOr<SeedSearch> FindSeeds(const std::vector<VirtualPoint>& inliers,
   return std::move(finder).Result();
 }
 
+TEST(PointSpacingTest, AngularStepFromTheGridOrThePointCount) {
+  v1::ScanRecord gridded;
+  gridded.set_columns(5236);  // 2π / 1.2 mrad
+  gridded.set_point_count(1);
+  EXPECT_NEAR(ScanAngularStep(gridded), 1.2e-3, 1e-6);
+  // Without a grid: 360° × 150° at 10 mrad holds 2π × 2.618 / 1e-4 points.
+  v1::ScanRecord loose;
+  loose.set_point_count(static_cast<uint64_t>(2 * M_PI * 150 * M_PI / 180 / 1e-4));
+  EXPECT_NEAR(ScanAngularStep(loose), 0.01, 1e-6);
+  EXPECT_EQ(ScanAngularStep(v1::ScanRecord()), 0);
+}
+
 TEST(ConeVolumeTest, IntersectionOfDoubleCones) {
   // Two virtual points 10 m apart at heights 0 and 0.1 (a 1 % slope), η = 1 cm.
-  ConeVolume volume({At(0, 0, 0), At(10, 0, 0.1)}, 0.02);
+  ConeVolume volume({At(0, 0, 0), At(10, 0, 0.1)}, ConeVolume::Slopes{});
   ConeVolume::Region region = volume.RegionFor(-5, -5, 15, 5);
   // Below the first: |z| <= 0.005 from it, and |z - 0.1| <= 0.005 + 0.2 from the other.
   EXPECT_TRUE(region.Contains(0, 0, 0.004));
@@ -79,17 +92,29 @@ TEST(ConeVolumeTest, IntersectionOfDoubleCones) {
   EXPECT_FALSE(region.Contains(0, 3, 0.066));
 }
 
+TEST(ConeVolumeTest, RampsRaiseTheBoundUpToTheirRise) {
+  // One station; the floor may rise 15 % near it, but never more than I_max d + 0.3 m.
+  ConeVolume volume({At(0, 0, 0)}, {.max_slope = 0.02, .floor_slope = 0.15, .ramp_rise = 0.3});
+  ConeVolume::Region region = volume.RegionFor(-20, -20, 20, 20);
+  EXPECT_TRUE(region.Contains(1, 0, 0.005 + 0.149));  // 15 % over 1 m
+  EXPECT_FALSE(region.Contains(1, 0, 0.005 + 0.151));
+  EXPECT_TRUE(region.Contains(10, 0, 0.005 + 0.499));  // 0.02 * 10 + 0.3
+  EXPECT_FALSE(region.Contains(10, 0, 0.005 + 0.501));
+  EXPECT_TRUE(region.Contains(10, 0, -0.504));  // the same below
+}
+
 TEST(ConeVolumeTest, RegionKeepsOnlyDecidingCones) {
   // A row of stations along x; a small square near one of them is bounded by it alone.
   std::vector<VirtualPoint> row;
   for (int i = 0; i < 20; ++i) row.push_back(At(10.0 * i, 0, 0));
-  ConeVolume volume(row, 0.02);
+  // With ramps too (slope 0.15 up to 0.3 m above I_max): the pruning still answers exactly.
+  ConeVolume volume(row, {.max_slope = 0.02, .floor_slope = 0.15, .ramp_rise = 0.3});
   ConeVolume::Region near = volume.RegionFor(49.5, -0.5, 50.5, 0.5);
   EXPECT_LE(near.cone_count(), 3u);
   // The pruned region answers like the full one everywhere in its square.
   ConeVolume::Region full = volume.RegionFor(-1000, -1000, 1000, 1000);
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-0.5, 0.5), h(-0.05, 0.05);
+  std::uniform_real_distribution<double> u(-0.5, 0.5), h(-0.4, 0.4);
   for (int i = 0; i < 2000; ++i) {
     const double x = 50 + u(rng), y = u(rng), z = h(rng);
     ASSERT_EQ(near.Contains(x, y, z), full.Contains(x, y, z)) << x << " " << y << " " << z;

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "absl/strings/str_join.h"
 #include "common/cli/command_errors.h"
 #include "common/cli/flag_set.h"
 #include "common/cli/local_store_session.h"
@@ -20,6 +21,12 @@ void PrintReport(const std::string& out, const v1::GroundReport& report) {
   for (const std::string& warning : report.warnings()) {
     std::fprintf(stderr, "warning: %s\n", warning.c_str());
   }
+  const v1::GroundLengths& l = report.lengths();
+  std::fprintf(stderr,
+               "lengths: voxel %.4g m, normal radius %.3g m, grow step %.3g m, grid %.3g m%s%s\n",
+               l.voxel_size(), l.normal_radius(), l.grow_radius(), l.grid_resolution(),
+               l.derived().empty() ? "" : "; from the point spacing: ",
+               absl::StrJoin(l.derived(), ", ").c_str());
   for (const v1::GroundPhaseReport& phase : report.phases()) {
     std::fprintf(stderr, "%-20s %12llu -> %12llu points %8.2f s\n", phase.name().c_str(),
                  static_cast<unsigned long long>(phase.points_in()),

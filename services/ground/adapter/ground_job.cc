@@ -18,6 +18,7 @@
 #include "common/util/memory.h"
 #include "common/util/scoped_directory.h"
 #include "services/ground/analysis/deviation_map.h"
+#include "services/ground/point_spacing.h"
 
 namespace scanforge {
 namespace {
@@ -180,10 +181,24 @@ absl::StatusOr<GroundJobOptions> GroundJobOptionsFromParams(const v1::GroundPara
   g.virtual_points.band_width_deg = Or(p.band_width_deg(), g.virtual_points.band_width_deg);
   g.virtual_points.beta = Or(p.beta(), g.virtual_points.beta);
   g.virtual_point_filter.max_slope = Or(p.max_slope(), g.virtual_point_filter.max_slope);
+  for (auto [value, name] : {std::pair{p.voxel_size(), "voxel_size"},
+                             {p.normal_radius(), "normal_radius"},
+                             {p.grow_radius(), "grow_radius"},
+                             {p.grid_resolution(), "grid_resolution"}}) {
+    if (value < 0)
+      return absl::InvalidArgumentError(absl::StrCat(name, ": 0 (from the spacing) or more"));
+  }
+  o.derive = {.voxel_size = p.voxel_size() == 0,
+              .normal_radius = p.normal_radius() == 0,
+              .grow_radius = p.grow_radius() == 0,
+              .grid_resolution = p.grid_resolution() == 0};
   g.voxel_size = Or(p.voxel_size(), g.voxel_size);
   g.normal_radius = Or(p.normal_radius(), g.normal_radius);
   g.normal_nu = Or(p.nu(), g.normal_nu);
   g.grow_radius = Or(p.grow_radius(), g.grow_radius);
+  g.max_floor_slope = Or(p.max_floor_slope(), g.max_floor_slope);
+  g.max_floor_step = Or(p.max_floor_step(), g.max_floor_step);
+  g.max_ramp_rise = Or(p.max_ramp_rise(), g.max_ramp_rise);
   if (p.range_noise_mm() < 0 || p.range_noise_ppm() < 0) {
     return absl::InvalidArgumentError("range_noise_mm, range_noise_ppm: must be >= 0");
   }
@@ -237,6 +252,43 @@ absl::StatusOr<GroundJobOptions> GroundJobOptionsFromParams(const v1::GroundPara
   return o;
 }
 
+// The segmentation's options with the lengths left to the spacing derived from it, reported.
+absl::StatusOr<GroundOptions> WithDerivedLengths(const SurveyReader& survey,
+                                                 const GroundJobOptions& options,
+                                                 v1::GroundLengths& report) {
+  GroundOptions g = options.segmentation;
+  const GroundJobOptions::Derived& d = options.derive;
+  if (d.voxel_size || d.normal_radius || d.grow_radius || d.grid_resolution) {
+    absl::StatusOr<DerivedLengths> lengths = DeriveLengths(survey, g.virtual_points);
+    if (!lengths.ok()) return lengths.status();
+    auto take = [&](bool derive, double& field, double value, const char* name) {
+      if (!derive) return;
+      field = value;
+      report.add_derived(name);
+    };
+    take(d.voxel_size, g.voxel_size, lengths->voxel_size, "voxel_size");
+    take(d.normal_radius, g.normal_radius, lengths->normal_radius, "normal_radius");
+    take(d.grow_radius, g.grow_radius, lengths->grow_radius, "grow_radius");
+    take(d.grid_resolution, g.grid_resolution, lengths->grid_resolution, "grid_resolution");
+    for (const ScanSpacing& s : lengths->scans) {
+      v1::GroundScanSpacing* out = report.add_scans();
+      out->set_scan(s.scan);
+      out->set_scan_name(s.scan_name);
+      out->set_step_mrad(s.step_rad * 1e3);
+      out->set_step_from_grid(s.step_from_grid);
+      out->set_scanner_height_m(s.scanner_height);
+      out->set_reach_m(s.reach);
+      out->set_ring_spacing_m(s.ring_spacing);
+    }
+  }
+  if (absl::Status s = g.Validate(); !s.ok()) return s;
+  report.set_voxel_size(g.voxel_size);
+  report.set_normal_radius(g.normal_radius);
+  report.set_grow_radius(g.grow_radius);
+  report.set_grid_resolution(g.grid_resolution);
+  return g;
+}
+
 absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
                                               const GroundJobOptions& options,
                                               const std::string& out_dir,
@@ -244,8 +296,12 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
   const auto start = std::chrono::steady_clock::now();
   absl::StatusOr<Staging> staging = Staging::Create(out_dir);
   if (!staging.ok()) return staging.status();
+  v1::GroundReport report;
+  absl::StatusOr<GroundOptions> segmentation_options =
+      WithDerivedLengths(survey, options, *report.mutable_lengths());
+  if (!segmentation_options.ok()) return segmentation_options.status();
   absl::StatusOr<std::unique_ptr<GroundSegmentation>> segmentation =
-      GroundSegmentation::Create(&survey, options.segmentation, staging->ScratchDir());
+      GroundSegmentation::Create(&survey, *segmentation_options, staging->ScratchDir());
   if (!segmentation.ok()) return segmentation.status();
   // Phase 6's lowest points, the filled grid (a deliverable) and the deviation map live in files
   // and are passed over a block or a band at a time.
@@ -253,7 +309,6 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
   absl::StatusOr<GroundResult> result = (*segmentation)->Run(monitor, lowest_path);
   if (!result.ok()) return result.status();
 
-  v1::GroundReport report;
   report.set_survey_id(survey.record().id());
   report.set_survey_points(result->survey_points);
   report.set_points_in_volume(result->points_in_volume);

@@ -28,6 +28,14 @@ struct GroundJobOptions {
   FlatnessOptions flatness;
   bool classified_las = true;
   bool ground_e57 = true;
+  // Lengths whose params were left 0: the job derives them from the survey's point spacing
+  // (DeriveLengths) before the segmentation; the values in `segmentation` are then replaced.
+  struct Derived {
+    bool voxel_size = false;
+    bool normal_radius = false;
+    bool grow_radius = false;
+    bool grid_resolution = false;
+  } derive;
 };
 
 // The job's options from its params, every default as documented there; InvalidArgument names

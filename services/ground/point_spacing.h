@@ -1,0 +1,74 @@
+#ifndef SCANFORGE_SERVICES_GROUND_POINT_SPACING_H_
+#define SCANFORGE_SERVICES_GROUND_POINT_SPACING_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "common/survey/survey_reader.h"
+#include "services/ground/virtual_points.h"
+
+namespace scanforge {
+
+// How densely one scan samples the floor it has to connect.
+//
+// A scanner h above the floor with angular step ω puts its floor points on rings: at horizontal
+// distance ρ successive rings lie (ρ² + h²) ω / h apart radially (the beam meets the floor at
+// elevation atan(h / ρ)), points on a ring ρ ω apart. The region grow must step from ring to ring
+// out to the farthest floor the scan is the nearest station for, its reach: 3/4 of the distance
+// to the nearest other station (the Voronoi cell's far corners on a square grid lie at 1/√2 of
+// it), or `lone_reach_m` for a station alone.
+struct ScanSpacing {
+  uint32_t scan = 0;
+  std::string scan_name;
+  double step_rad = 0;          // ω
+  bool step_from_grid = false;  // from the scan's columns (2π / columns), else its point count
+  double scanner_height = 0;    // h: the scanner above its virtual point (or the survey's median)
+  double reach = 0;             // ρ_max
+  double ring_spacing = 0;      // (ρ_max² + h²) ω / h
+};
+
+struct SpacingRule {
+  // The grow step and the normal radius are ring_factor × the largest ring spacing (1: reach
+  // the next ring at the far edge of every station's cell), never below the thesis's 5 cm and
+  // never above max_radius.
+  double ring_factor = 2.5;
+  double min_radius = 0.05;
+  double max_radius = 1.0;
+  // Voxel = radius / radius_per_voxel within [5 mm, 2.5 cm]: a neighbourhood holds about the
+  // same number of voxels whatever the scan's step, so a sparse survey costs no more per point.
+  double radius_per_voxel = 10;
+  double min_voxel = 0.005;
+  double max_voxel = 0.025;
+  // Grid cell = radius / radius_per_cell, rounded to 5 mm, within [1 cm, 5 cm].
+  double radius_per_cell = 8;
+  double min_cell = 0.01;
+  double max_cell = 0.05;
+  double lone_reach_m = 8;
+  double default_height_m = 1.5;  // when no scan has a virtual point
+};
+
+// The lengths the ground segmentation derives from the survey's spacing (thesis values as the
+// floor), and the per-scan figures they came from.
+struct DerivedLengths {
+  double grow_radius = 0.05;
+  double normal_radius = 0.05;
+  double voxel_size = 0.005;
+  double grid_resolution = 0.01;
+  std::vector<ScanSpacing> scans;
+};
+
+// One scan's angular step: 2π / columns for a gridded scan (E57 grids, PTX), else from its
+// point count over the scanner's field of view (360° × 150°), which overestimates it by the
+// share of rays without a return (a safe side: a larger reach).
+double ScanAngularStep(const v1::ScanRecord& scan);
+
+// Reads the scan records only (no points).
+absl::StatusOr<DerivedLengths> DeriveLengths(const SurveyReader& survey,
+                                             const VirtualPointOptions& virtual_points,
+                                             const SpacingRule& rule = {});
+
+}  // namespace scanforge
+
+#endif  // SCANFORGE_SERVICES_GROUND_POINT_SPACING_H_
