@@ -1,7 +1,11 @@
 add_executable(simulate_test
+  artefacts_test.cc
+  floor_features_test.cc
   floor_model_test.cc
   ground_truth_test.cc
+  layouts_test.cc
   point_formats_test.cc
+  pose_errors_test.cc
   scanner_test.cc
   simulate_command_test.cc
   survey_test.cc

@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 
 #include "absl/strings/str_format.h"
 #include "tests/simulate/collecting_sink.h"
+#include "tools/simulate/scan_grid.h"
 
 namespace scanforge::simulate {
 namespace {
@@ -94,6 +96,61 @@ TEST(SurveyTest, StationsStandOnOpenFloorAndScansStreamInBlocks) {
   }
   // Blocks are whole columns of about 32 k rays: memory does not grow with the scan.
   EXPECT_LE(sink.largest_block, 32768u);
+}
+
+TEST(SurveyTest, MixedResolutionsCycleTheStepsOverTheStations) {
+  SurveyOptions options = WarehouseSurvey(3);
+  options.station_steps_mrad = {20, 40};
+  CollectingSink sink;
+  absl::StatusOr<SurveyResult> survey = SimulateSurvey(options, sink);
+  ASSERT_TRUE(survey.ok()) << survey.status();
+  ASSERT_EQ(sink.scans.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) {
+    ScannerOptions scanner = options.scanner;
+    scanner.step_mrad = i % 2 == 0 ? 20 : 40;
+    const ScanGrid grid(scanner);
+    EXPECT_EQ(survey->stations[i].step_mrad, scanner.step_mrad);
+    EXPECT_EQ(sink.scans[i].info.columns, grid.columns()) << "scan " << i;
+    EXPECT_EQ(sink.scans[i].info.rows, grid.rows()) << "scan " << i;
+    for (const int32_t row : sink.scans[i].points.row) ASSERT_LT(row, grid.rows());
+  }
+  EXPECT_NE(sink.scans[0].info.columns, sink.scans[1].info.columns);
+}
+
+TEST(SurveyTest, MezzanineStationsStandOnTheDeck) {
+  SurveyOptions options = WarehouseSurvey(2);
+  options.scanner.step_mrad = 30;
+  options.stations.mezzanine_count = 2;
+  CollectingSink sink;
+  absl::StatusOr<SurveyResult> survey = SimulateSurvey(options, sink);
+  ASSERT_TRUE(survey.ok()) << survey.status();
+  ASSERT_EQ(survey->stations.size(), 4u);
+  ASSERT_TRUE(survey->warehouse.mezzanine.has_value());
+  const Deck& deck = *survey->warehouse.mezzanine;
+  for (size_t i = 0; i < 4; ++i) {
+    const Station& station = survey->stations[i];
+    EXPECT_EQ(station.on_mezzanine, i >= 2) << "station " << i;
+    if (!station.on_mezzanine) continue;
+    EXPECT_GE(InsetDepth(deck.outline, station.xy), 1.0);
+    EXPECT_NEAR(station.origin.z(), deck.top + options.scanner.tripod_height, 1e-12);
+    EXPECT_NEAR(station.floor_z, survey->warehouse.FloorHeight(station.xy.x(), station.xy.y()),
+                1e-12);
+    // The steepest rays down meet the deck around the tripod.
+    const CollectingSink::Scan& scan = sink.scans[i];
+    int steep = 0, on_deck = 0;
+    for (size_t p = 0; p < scan.points.size(); ++p) {
+      // Below 55 degrees down.
+      if (scan.points.z[p] > -1.43 * std::hypot(scan.points.x[p], scan.points.y[p])) continue;
+      ++steep;
+      on_deck += static_cast<Label>(scan.labels[p]) == Label::kMezzanine;
+    }
+    EXPECT_GT(steep, 0);
+    EXPECT_GT(on_deck, 0.9 * steep);
+  }
+  // Without a mezzanine there is nowhere to put them.
+  options.scene.mezzanine.enabled = false;
+  CollectingSink none;
+  EXPECT_EQ(SimulateSurvey(options, none).status().code(), absl::StatusCode::kInvalidArgument);
 }
 
 TEST(SurveyTest, ExplicitStationsMustBeOnTheFloor) {

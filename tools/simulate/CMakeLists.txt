@@ -15,6 +15,8 @@ add_library(scanforge_simulate STATIC
   json_writer.cc
   label_file.cc
   labels.cc
+  layouts.cc
+  machines.cc
   moving_objects.cc
   ordered_blocks.cc
   platforms.cc
@@ -37,7 +39,7 @@ add_library(scanforge_simulate STATIC
   warehouse_options.cc
 )
 target_link_libraries(scanforge_simulate PUBLIC
-  scanforge_util embree Eigen3::Eigen Threads::Threads
+  scanforge_util scanforge_cli embree Eigen3::Eigen Threads::Threads
   absl::status absl::statusor absl::strings absl::str_format absl::span absl::synchronization
   absl::time absl::function_ref
   PRIVATE scanforge_formats)

@@ -33,8 +33,8 @@ absl::Status WriteFloorGrid(const Warehouse& warehouse, double resolution,
   absl::StatusOr<std::unique_ptr<BinaryFile>> file = BinaryFile::Create(raster_path);
   if (!file.ok()) return file.status();
 
-  // The floor is HeightX + HeightY + bumps (floor_model.h): the x part is computed once per
-  // column, the y part once per row, the bumps only near each bump.
+  // The floor is HeightX + HeightY + bumps + pit (floor_model.h): the x part is computed once
+  // per column, the y part once per row, the bumps only near each bump, the pit only in it.
   const double x0 = layout.CellCentre(0, 0).x();
   std::vector<double> height_x(layout.columns);
   for (int64_t j = 0; j < layout.columns; ++j) {
@@ -53,6 +53,7 @@ absl::Status WriteFloorGrid(const Warehouse& warehouse, double resolution,
     const double height_y = warehouse.floor.HeightY(y);
     for (int64_t j = 0; j < layout.columns; ++j) row[j] = height_x[j] + height_y;
     warehouse.floor.AddBumpsAlongRow(y, x0, resolution, absl::MakeSpan(row));
+    warehouse.floor.AddPitAlongRow(y, x0, resolution, absl::MakeSpan(row));
     for (int64_t j = 0; j < layout.columns; ++j) {
       const bool inside = ConvexContains(warehouse.hall, layout.CellCentre(i, j));
       out[j] = inside ? static_cast<float>(row[j]) : std::numeric_limits<float>::quiet_NaN();

@@ -64,6 +64,13 @@ absl::Status FloorOptions::Validate() const {
   if (bump_count > 0 && min_bump_sigma <= 0) {
     return absl::InvalidArgumentError("floor: bump sigma must be > 0");
   }
+  if (pit_depth < 0 ||
+      (pit_depth > 0 && !(0 <= pit_x0 && pit_x0 < pit_x1 && pit_x1 <= 1 && 0 <= pit_y0 &&
+                          pit_y0 < pit_y1 && pit_y1 <= 1 && pit_side_run > 0))) {
+    return absl::InvalidArgumentError(
+        "floor: pit_depth must be >= 0; a pit needs 0 <= x0 < x1 <= 1, 0 <= y0 < y1 <= 1 and a "
+        "side run > 0");
+  }
   if (ramp_rise < 0 || (ramp_rise > 0 && ramp_slope <= 0)) {
     return absl::InvalidArgumentError("floor: ramp_rise must be >= 0 and ramp_slope > 0");
   }
@@ -112,6 +119,14 @@ FloorModel::FloorModel(const FloorOptions& options, double length, double width,
     f.gutter_center = ramp_foot - options.gutter_offset;
     f.gutter_width = options.gutter_width;
     f.gutter_depth = options.gutter_depth;
+  }
+
+  if (options.pit_depth > 0) {
+    f.pit = Eigen::AlignedBox2d(Eigen::Vector2d(options.pit_x0 * length, options.pit_y0 * width),
+                                Eigen::Vector2d(options.pit_x1 * length, options.pit_y1 * width));
+    f.pit_depth = options.pit_depth;
+    // Sides that would meet leave no bottom: they are cut to half the pit's smaller side.
+    f.pit_side_run = std::min(options.pit_side_run, f.pit.sizes().minCoeff() / 2);
   }
 
   // Joints keep 1 m away from the ramp and the gutter so each feature can be told apart in an
@@ -196,6 +211,40 @@ double FloorModel::Bumps(double x, double y) const {
   return h;
 }
 
+double FloorModel::Pit(double x, double y) const {
+  const Features& f = features_;
+  if (f.pit_depth <= 0) return 0;
+  // How far inside the rim, in side runs: a frustum, flat at the bottom.
+  const double inside = std::min({x - f.pit.min().x(), f.pit.max().x() - x, y - f.pit.min().y(),
+                                  f.pit.max().y() - y}) /
+                        f.pit_side_run;
+  return -f.pit_depth * std::clamp(inside, 0.0, 1.0);
+}
+
+void FloorModel::AddPitAlongRow(double y, double x0, double dx, absl::Span<double> row) const {
+  const Features& f = features_;
+  if (f.pit_depth <= 0 || y <= f.pit.min().y() || y >= f.pit.max().y()) return;
+  const auto first = static_cast<int64_t>(std::max(0.0, std::floor((f.pit.min().x() - x0) / dx)));
+  const auto last = std::min(static_cast<int64_t>(row.size()),
+                             static_cast<int64_t>((f.pit.max().x() - x0) / dx) + 2);
+  for (int64_t j = first; j < last; ++j) row[j] += Pit(x0 + static_cast<double>(j) * dx, y);
+}
+
+bool FloorModel::OnPitSide(double x, double y) const {
+  const double depth = Pit(x, y);
+  return depth < 0 && depth > -features_.pit_depth;
+}
+
+bool FloorModel::FoldsNorthWestToSouthEast(double x, double y) const {
+  const Features& f = features_;
+  if (!OnPitSide(x, y)) return false;
+  const bool west = x < f.pit.min().x() + f.pit_side_run;
+  const bool east = x > f.pit.max().x() - f.pit_side_run;
+  const bool south = y < f.pit.min().y() + f.pit_side_run;
+  const bool north = y > f.pit.max().y() - f.pit_side_run;
+  return (south && east) || (north && west);
+}
+
 void FloorModel::AddBumpsAlongRow(double y, double x0, double dx, absl::Span<double> row) const {
   for (const Bump& bump : features_.bumps) {
     const double cutoff = kBumpCutoffSigmas * bump.sigma;
@@ -229,6 +278,11 @@ std::vector<double> FloorModel::Breaks(Axis axis) const {
       }
     }
   }
+  if (f.pit_depth > 0) {
+    const int a = axis == Axis::kX ? 0 : 1;
+    out.insert(out.end(), {f.pit.min()[a], f.pit.min()[a] + f.pit_side_run,
+                           f.pit.max()[a] - f.pit_side_run, f.pit.max()[a]});
+  }
   for (const Joint& step : f.steps) {
     if (step.axis == axis) out.insert(out.end(), {step.at, step.at + kStepRiser});
   }
@@ -238,6 +292,14 @@ std::vector<double> FloorModel::Breaks(Axis axis) const {
     }
   }
   return out;
+}
+
+std::vector<std::pair<double, double>> FloorModel::Bands(Axis axis) const {
+  const Features& f = features_;
+  if (f.pit_depth <= 0) return {};
+  const int a = axis == Axis::kX ? 0 : 1;
+  return {{f.pit.min()[a], f.pit.min()[a] + f.pit_side_run},
+          {f.pit.max()[a] - f.pit_side_run, f.pit.max()[a]}};
 }
 
 }  // namespace scanforge::simulate

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "absl/status/status.h"
@@ -33,6 +34,17 @@ struct FloorOptions {
   double gutter_width = 0.3;   // m
   double gutter_depth = 0.03;  // m
   double gutter_offset = 1.5;  // m before the ramp foot
+
+  // A dock pit: a rectangular recess in front of a dock leveller, pit_depth deep (0 leaves it
+  // out), its outline as fractions of the hall length (x) and width (y). Its sides fall over
+  // pit_side_run metres horizontally: 0.01 is practically vertical (the floor stays a height
+  // field), 0.5 a sloped side. The pit's bottom is floor, its sides are labelled ramp.
+  double pit_depth = 0;
+  double pit_x0 = 0.70;
+  double pit_x1 = 0.76;
+  double pit_y0 = 0.12;
+  double pit_y1 = 0.18;
+  double pit_side_run = 0.01;
 
   // Gaussian bumps and dips, |height| in [min, max], sigma in [min, max] (m).
   int bump_count = 30;
@@ -81,6 +93,8 @@ class FloorModel {
     std::vector<double> y_knots, y_heights;  // the cross slope along y
     double ramp_start = 0, ramp_end = 0, ramp_rise = 0;
     double gutter_center = 0, gutter_width = 0, gutter_depth = 0;
+    Eigen::AlignedBox2d pit;  // empty when there is no pit
+    double pit_depth = 0, pit_side_run = 0;
     std::vector<Bump> bumps;
     std::vector<Joint> steps;
     std::vector<Joint> cracks;
@@ -91,21 +105,35 @@ class FloorModel {
   FloorModel(const FloorOptions& options, double length, double width,
              const Eigen::AlignedBox2d& extent, uint64_t seed);
 
-  double Height(double x, double y) const { return HeightX(x) + HeightY(y) + Bumps(x, y); }
-  // The parts of Height that vary along one axis only, and the bumps; rasters add them up per
-  // row and column instead of evaluating every cell from scratch.
+  double Height(double x, double y) const {
+    const double h = HeightX(x) + HeightY(y) + Bumps(x, y);
+    return features_.pit_depth > 0 ? h + Pit(x, y) : h;
+  }
+  // The parts of Height that vary along one axis only, the bumps and the pit; rasters add them
+  // up per row and column instead of evaluating every cell from scratch.
   double HeightX(double x) const;
   double HeightY(double y) const;
   double Bumps(double x, double y) const;
-  // Adds the bumps to row[j], the cell at (x0 + j * dx, y).
+  double Pit(double x, double y) const;
+  // Adds the bumps (the pit) to row[j], the cell at (x0 + j * dx, y).
   void AddBumpsAlongRow(double y, double x0, double dx, absl::Span<double> row) const;
+  void AddPitAlongRow(double y, double x0, double dx, absl::Span<double> row) const;
   bool OnRamp(double x) const {
     return features_.ramp_rise > 0 && x > features_.ramp_start && x < features_.ramp_end;
   }
+  // Strictly on one of the pit's sides, between its rim and its bottom.
+  bool OnPitSide(double x, double y) const;
+  // Whether the surface folds along a north-west to south-east line at (x, y), as it does in the
+  // pit's south-east and north-west corners: the mesh splits such cells along that diagonal,
+  // so the corners stay exact.
+  bool FoldsNorthWestToSouthEast(double x, double y) const;
 
   // Coordinates along `axis` where the height has a kink or a fast change: the floor mesh puts a
   // grid line on each so joints stay sharp and sections stay exactly planar.
   std::vector<double> Breaks(Axis axis) const;
+  // Intervals along `axis` where the mesh takes no grid lines but the breaks: across the pit's
+  // sides, so each corner is one square whose diagonal is the fold.
+  std::vector<std::pair<double, double>> Bands(Axis axis) const;
   const Features& features() const { return features_; }
 
  private:

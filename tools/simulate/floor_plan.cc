@@ -47,6 +47,10 @@ void WriteFloor(const FloorModel::Features& f, JsonWriter* json) {
     json->Key("gutter").BeginObject().Key("x").Number(f.gutter_center);
     json->Key("width").Number(f.gutter_width).Key("depth").Number(f.gutter_depth).EndObject();
   }
+  if (f.pit_depth > 0) {
+    json->Key("pit").BeginObject().Key("min").Point(f.pit.min()).Key("max").Point(f.pit.max());
+    json->Key("depth").Number(f.pit_depth).Key("side_run").Number(f.pit_side_run).EndObject();
+  }
   json->Key("steps");
   WriteJoints(f.steps, "offset", json);
   json->Key("crack_width").Number(f.crack_width).Key("cracks");

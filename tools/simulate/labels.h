@@ -23,8 +23,13 @@ enum class Label : uint8_t {
   kTruckBed = 10,  // trailer at the dock: bed, box, wheels
   kClutter = 11,
   kMovingObject = 12,  // people and forklifts, each present in one scan only
+  // Not surfaces but scanner artefacts (ScannerOptions): a return blended from two surfaces, and
+  // a spurious return at a random range. Labels of their own, because a point between two
+  // surfaces is neither, and an evaluation must be able to count them apart.
+  kMixedPixel = 13,
+  kOutlier = 14,
 };
-inline constexpr int kLabelCount = 13;
+inline constexpr int kLabelCount = 15;
 
 // Lower-case name used in JSON files ("floor", "truck_bed", ...).
 absl::string_view LabelName(Label label);

@@ -17,6 +17,9 @@ constexpr double kRailPostPitch = 2.0;
 constexpr double kBedThickness = 0.25;
 constexpr double kPanelThickness = 0.05;
 constexpr double kTruckGap = 0.4;  // between the platform and the trailer
+// A pallet's footprint (racks.cc).
+constexpr double kPalletHalfX = 0.5;
+constexpr double kPalletHalfY = 0.6;
 
 // A railing along a to b (axis-aligned): posts, a top rail and a knee rail.
 void AddRailing(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double z, double height,
@@ -38,11 +41,11 @@ void AddRailing(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double z, do
 
 }  // namespace
 
-void AddMezzanine(const MezzanineOptions& options, double hall_length, double hall_width,
-                  Random& rng, SceneBuilder* scene) {
+std::optional<Deck> AddMezzanine(const MezzanineOptions& options, double hall_length,
+                                 double hall_width, Random& rng, SceneBuilder* scene) {
   const double x0 = options.zone_x0 * hall_length, x1 = options.zone_x1 * hall_length;
   const double y0 = options.zone_y0 * hall_width, y1 = options.zone_y1 * hall_width;
-  if (!options.enabled || x1 - x0 < 3 || y1 - y0 < 3) return;
+  if (!options.enabled || x1 - x0 < 3 || y1 - y0 < 3) return std::nullopt;
   const Polygon deck = AxisRectangle(x0, y0, x1, y1);
   const double top = scene->floor.Height((x0 + x1) / 2, (y0 + y1) / 2) + options.deck_height;
   const double bottom = top - options.deck_thickness;
@@ -55,7 +58,7 @@ void AddMezzanine(const MezzanineOptions& options, double hall_length, double ha
   const double floor_low = std::min(scene->FloorUnder(deck), scene->FloorUnder(stair)) - 0.02;
   if (!scene->Fits(deck, floor_low, top + options.railing_height, 0.5, 0.5) ||
       !scene->Fits(stair, floor_low, top, 0.5, 0.5)) {
-    return;
+    return std::nullopt;
   }
   TriangleMesh& mesh = scene->mesh;
   mesh.AddPrism(deck, bottom, top, Label::kMezzanine);
@@ -92,11 +95,14 @@ void AddMezzanine(const MezzanineOptions& options, double hall_length, double ha
   }
   scene->footprints.push_back({Label::kMezzanine, stair, floor_low, top, true});
 
+  Deck out{deck, top, {}};
   for (int i = 0; i < options.pallets; ++i) {
     const Eigen::Vector2d centre(x0 + 1.5 + 1.6 * i, y1 - 1.5);
     if (centre.x() > x1 - 1) break;
     AddPallet(centre, top, top + 2.0, 0.4, 1.5, rng, &mesh);
+    out.goods.push_back(Rectangle(centre, {kPalletHalfX, kPalletHalfY}, 0));
   }
+  return out;
 }
 
 void AddDock(const DockOptions& options, double hall_length, double hall_width,

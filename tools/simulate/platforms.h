@@ -1,6 +1,9 @@
 #ifndef SCANFORGE_TOOLS_SIMULATE_PLATFORMS_H_
 #define SCANFORGE_TOOLS_SIMULATE_PLATFORMS_H_
 
+#include <optional>
+#include <vector>
+
 #include "tools/simulate/random.h"
 #include "tools/simulate/scene_builder.h"
 
@@ -41,8 +44,16 @@ struct DockOptions {
   double truck_box_height = 2.6;
 };
 
-void AddMezzanine(const MezzanineOptions& options, double hall_length, double hall_width,
-                  Random& rng, SceneBuilder* scene);
+// The mezzanine's walking surface, where surveyors set up tripods too.
+struct Deck {
+  Polygon outline;             // the deck's edge, where the railings stand
+  double top = 0;              // world z of its surface
+  std::vector<Polygon> goods;  // footprints of what stands on it
+};
+
+// The deck it built, or nothing when the mezzanine is disabled or does not fit.
+std::optional<Deck> AddMezzanine(const MezzanineOptions& options, double hall_length,
+                                 double hall_width, Random& rng, SceneBuilder* scene);
 void AddDock(const DockOptions& options, double hall_length, double hall_width,
              SceneBuilder* scene);
 

@@ -25,8 +25,19 @@ class ReturnModel {
   // on which thread cast the block.
   std::optional<Measurement> Measure(double distance, double cos_incidence, Label label,
                                      Random& noise) const;
+  // A mixed pixel: the beam falls on this ray's surface (`distance`, ...) and on a second one,
+  // and range and intensity come out `weight` (in [0, 1]) of the way from the first to the
+  // second. No return where the first surface alone gives none.
+  std::optional<Measurement> MeasureMixed(double distance, double cos_incidence, Label label,
+                                          double second_distance, double second_cos_incidence,
+                                          Label second_label, double weight, Random& noise) const;
+  // A spurious return: a uniformly random range within the scanner's limits, weak.
+  Measurement MeasureOutlier(Random& noise) const;
 
  private:
+  // What the surface sends back before noise.
+  double Reflected(double distance, double cos_incidence, Label label) const;
+
   ScannerOptions options_;
   double min_cos_incidence_;
 };

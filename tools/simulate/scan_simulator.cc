@@ -1,6 +1,7 @@
 #include "tools/simulate/scan_simulator.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -20,6 +21,11 @@ constexpr int kSlotsPerThread = 2;
 // a component (the closed-room test catches it); an exact zero is handled. 1e-9 rad is 0.1 um at
 // 100 m, so nothing a scanner resolves changes.
 float Component(double value) { return std::abs(value) < 1e-9 ? 0.0f : static_cast<float>(value); }
+
+// Artefact streams are numbered after any block index, so they never meet a noise stream.
+constexpr uint64_t kArtefactStreamBase = uint64_t{1} << 32;
+
+enum class RayKind : uint8_t { kPlain, kMixed, kOutlier };
 
 struct Block {
   PointBlock points;
@@ -48,6 +54,14 @@ absl::StatusOr<ScanStats> ScanSimulator::Scan(const ScanSetup& setup, const RayS
   const Eigen::Vector3f origin = setup.origin.cast<float>();
   const auto max_range = static_cast<float>(options_.max_range);
 
+  const bool artefacts = options_.mixed_pixel_fraction > 0 || options_.outlier_fraction > 0;
+  const auto world_direction = [&](double elevation, double azimuth) {
+    const double ce = std::cos(elevation);
+    return Eigen::Vector3d(setup.tilt * Eigen::Vector3d(ce * std::cos(azimuth + setup.yaw),
+                                                        ce * std::sin(azimuth + setup.yaw),
+                                                        std::sin(elevation)));
+  };
+
   const auto produce = [&](int index, int slot) {
     Block& block = blocks[slot];
     block.points.Reset(kFieldIntensity | kFieldRowColumn);
@@ -57,8 +71,23 @@ absl::StatusOr<ScanStats> ScanSimulator::Scan(const ScanSetup& setup, const RayS
     block.rays = (c1 - c0) * rows;
     block.points.Reserve(block.rays);
     Random noise(StreamSeed(setup.seed, index));
-    RayPacket packet;
-    packet.origin = origin;
+    Random artefact(StreamSeed(setup.seed, kArtefactStreamBase + index));
+    RayPacket packet, beside;
+    packet.origin = beside.origin = origin;
+    std::array<RayKind, RayPacket::kSize> kind;
+    std::array<int, RayPacket::kSize> beside_lane;
+    const auto emit = [&](int64_t row, int64_t c, double cos_scan, double sin_scan,
+                          const Measurement& m, Label label) {
+      // In the scan frame the point is the range along the beam's own direction.
+      const double horizontal = m.range * grid_.cos_elevation(row);
+      block.points.x.push_back(horizontal * cos_scan);
+      block.points.y.push_back(horizontal * sin_scan);
+      block.points.z.push_back(m.range * grid_.sin_elevation(row));
+      block.points.intensity.push_back(m.intensity);
+      block.points.row.push_back(static_cast<int32_t>(row));
+      block.points.column.push_back(static_cast<int32_t>(c));
+      block.labels.push_back(static_cast<uint8_t>(label));
+    };
     for (int64_t c = c0; c < c1; ++c) {
       const double azimuth = grid_.Azimuth(c);
       const double cos_scan = std::cos(azimuth), sin_scan = std::sin(azimuth);
@@ -68,29 +97,71 @@ absl::StatusOr<ScanStats> ScanSimulator::Scan(const ScanSetup& setup, const RayS
         packet.count = static_cast<int>(std::min<int64_t>(RayPacket::kSize, rows - r0));
         for (int i = 0; i < packet.count; ++i) {
           const double ce = grid_.cos_elevation(r0 + i);
-          packet.dir_x[i] = Component(ce * cos_world);
-          packet.dir_y[i] = Component(ce * sin_world);
-          packet.dir_z[i] = static_cast<float>(grid_.sin_elevation(r0 + i));
+          const Eigen::Vector3d d = setup.tilt * Eigen::Vector3d(ce * cos_world, ce * sin_world,
+                                                                 grid_.sin_elevation(r0 + i));
+          packet.dir_x[i] = Component(d.x());
+          packet.dir_y[i] = Component(d.y());
+          packet.dir_z[i] = static_cast<float>(d.z());
           packet.t[i] = max_range;
           packet.label[i] = Label::kUnlabelled;
         }
         scene_.Intersect(&packet);
         if (moving != nullptr) moving->Intersect(&packet);
+        kind.fill(RayKind::kPlain);
+        if (artefacts) {
+          // A mixed pixel's second surface is the one a grid step beside it (any of the four
+          // neighbours), cast as a packet of its own.
+          beside.count = 0;
+          for (int i = 0; i < packet.count; ++i) {
+            const double u = artefact.Uniform();
+            if (u < options_.outlier_fraction) {
+              kind[i] = RayKind::kOutlier;
+            } else if (u < options_.outlier_fraction + options_.mixed_pixel_fraction &&
+                       packet.label[i] != Label::kUnlabelled) {
+              kind[i] = RayKind::kMixed;
+              const size_t side = artefact.Index(4);
+              const int64_t row = r0 + i + (side == 0 ? -1 : side == 1 ? 1 : 0);
+              const int64_t column = c + (side == 2 ? -1 : side == 3 ? 1 : 0);
+              const Eigen::Vector3d d =
+                  world_direction(grid_.Elevation(row), grid_.Azimuth(column));
+              const int lane = beside.count++;
+              beside.dir_x[lane] = Component(d.x());
+              beside.dir_y[lane] = Component(d.y());
+              beside.dir_z[lane] = static_cast<float>(d.z());
+              beside.t[lane] = max_range;
+              beside.label[lane] = Label::kUnlabelled;
+              beside_lane[i] = lane;
+            }
+          }
+          if (beside.count > 0) {
+            scene_.Intersect(&beside);
+            if (moving != nullptr) moving->Intersect(&beside);
+          }
+        }
         for (int i = 0; i < packet.count; ++i) {
+          const int64_t row = r0 + i;
+          if (kind[i] == RayKind::kOutlier) {
+            // The noise stream still advances as for a plain return, so the points after it
+            // keep the noise they have without artefacts.
+            if (packet.label[i] != Label::kUnlabelled) {
+              returns_.Measure(packet.t[i], packet.cos_incidence[i], packet.label[i], noise);
+            }
+            emit(row, c, cos_scan, sin_scan, returns_.MeasureOutlier(artefact), Label::kOutlier);
+            continue;
+          }
           if (packet.label[i] == Label::kUnlabelled) continue;
           const std::optional<Measurement> m =
               returns_.Measure(packet.t[i], packet.cos_incidence[i], packet.label[i], noise);
-          if (!m.has_value()) continue;
-          // In the scan frame the point is the range along the beam's own direction.
-          const int64_t row = r0 + i;
-          const double horizontal = m->range * grid_.cos_elevation(row);
-          block.points.x.push_back(horizontal * cos_scan);
-          block.points.y.push_back(horizontal * sin_scan);
-          block.points.z.push_back(m->range * grid_.sin_elevation(row));
-          block.points.intensity.push_back(m->intensity);
-          block.points.row.push_back(static_cast<int32_t>(row));
-          block.points.column.push_back(static_cast<int32_t>(c));
-          block.labels.push_back(static_cast<uint8_t>(packet.label[i]));
+          if (kind[i] == RayKind::kMixed && beside.label[beside_lane[i]] != Label::kUnlabelled) {
+            const int lane = beside_lane[i];
+            const double weight = artefact.Uniform();
+            const std::optional<Measurement> mixed = returns_.MeasureMixed(
+                packet.t[i], packet.cos_incidence[i], packet.label[i], beside.t[lane],
+                beside.cos_incidence[lane], beside.label[lane], weight, artefact);
+            if (mixed.has_value()) emit(row, c, cos_scan, sin_scan, *mixed, Label::kMixedPixel);
+            continue;
+          }
+          if (m.has_value()) emit(row, c, cos_scan, sin_scan, *m, packet.label[i]);
         }
       }
     }

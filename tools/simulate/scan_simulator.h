@@ -17,8 +17,10 @@ namespace scanforge::simulate {
 // Where and how one scan is taken.
 struct ScanSetup {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // scanner centre in the world
-  double yaw = 0;     // turn of the scan frame about z relative to the world (radians)
-  uint64_t seed = 0;  // for the noise
+  double yaw = 0;  // turn of the scan frame about z relative to the world (radians)
+  // The scanner's residual tilt, applied after the yaw: scan frame -> world is tilt * yaw.
+  Eigen::Matrix3d tilt = Eigen::Matrix3d::Identity();
+  uint64_t seed = 0;  // for the noise and the artefacts
 };
 
 struct ScanStats {
@@ -28,7 +30,8 @@ struct ScanStats {
 
 // Casts the rays of one scan and streams the returns, column by column (a TLS sweeps vertical
 // lines), in blocks of whole columns. Rays are cast on `threads` threads; the output order and
-// noise are the same for any thread count.
+// noise are the same for any thread count. Artefacts (mixed pixels, outliers) draw from streams
+// of their own, so the points they leave alone are the same as in a scan without them.
 class ScanSimulator {
  public:
   ScanSimulator(const ScannerOptions& options, const RayScene& scene, int threads);

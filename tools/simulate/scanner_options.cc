@@ -18,6 +18,9 @@ std::array<double, kLabelCount> ScannerOptions::DefaultReflectivity() {
   r[static_cast<int>(Label::kTruckBed)] = 0.5;
   r[static_cast<int>(Label::kClutter)] = 0.6;
   r[static_cast<int>(Label::kMovingObject)] = 0.25;  // clothes, dark paint
+  // Artefacts: a mixed pixel blends its two surfaces' intensities; an outlier's intensity is
+  // uniform below this, a weak spurious return.
+  r[static_cast<int>(Label::kOutlier)] = 0.1;
   return r;
 }
 
@@ -39,6 +42,15 @@ absl::Status ScannerOptions::Validate() const {
       intensity_falloff_m <= 0 || max_incidence_deg <= 0 || max_incidence_deg > 90) {
     return absl::InvalidArgumentError(
         "scanner: tripod height, falloff and max incidence (<= 90) must be > 0, noise >= 0");
+  }
+  if (!(mixed_pixel_fraction >= 0 && outlier_fraction >= 0 &&
+        mixed_pixel_fraction + outlier_fraction <= 1)) {
+    return absl::InvalidArgumentError(
+        "scanner: mixed-pixel and outlier fractions must be >= 0 and add up to at most 1");
+  }
+  if (!(max_tilt_deg >= 0 && max_tilt_deg <= 5)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("scanner: tilt ", max_tilt_deg, " degrees must lie in [0, 5]"));
   }
   return absl::OkStatus();
 }

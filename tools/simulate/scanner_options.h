@@ -23,9 +23,16 @@ struct ScannerOptions {
   double min_range = 0.6;  // m; nearer surfaces give no return
   double max_range = 120;  // m; rays that hit nothing nearer give no return
   // Gaussian range noise: sigma = range_noise + range_noise_per_m * range, i.e. 1 mm plus
-  // 0.1 mm per 10 m.
+  // 0.1 mm per 10 m (10 ppm).
   double range_noise = 0.001;
   double range_noise_per_m = 1e-5;
+  // Scanner artefacts, as fractions of the rays (together at most 1; 0: none). A mixed pixel is
+  // a beam whose footprint straddles its own surface and the one a grid step beside it: the range
+  // is blended between the two (labelled kMixedPixel), which at an edge puts the point in the
+  // air between foreground and background. An outlier is a return at a uniformly random range
+  // within [min_range, max_range] along the ray (kOutlier), hit or no hit.
+  double mixed_pixel_fraction = 0;
+  double outlier_fraction = 0;
   // Rays hitting a surface more obliquely than this (from its normal) give no return.
   double max_incidence_deg = 88;
   // Intensity = reflectivity(label) * cos(incidence) * exp(-range / intensity_falloff_m) plus
@@ -33,8 +40,12 @@ struct ScannerOptions {
   double intensity_falloff_m = 150;
   double intensity_noise = 0.01;
   // Each scan's frame is turned about z by a random yaw in [-max_yaw_deg, max_yaw_deg], so
-  // scans are not axis-aligned; scanners level themselves, so there is no tilt.
+  // scans are not axis-aligned.
   double max_yaw_deg = 20;
+  // Scanners level themselves to a few hundredths of a degree: each scan's frame is also tilted
+  // by a random angle up to max_tilt_deg about a random horizontal axis. The pose written with the
+  // scan stays level, so the tilt is an error the survey carries; survey.json has the truth.
+  double max_tilt_deg = 0;
   // Diffuse reflectivity per label: concrete, painted steel, cardboard, ...
   std::array<double, kLabelCount> reflectivity = DefaultReflectivity();
 

@@ -41,6 +41,12 @@ absl::StatusOr<std::unique_ptr<PointWriter>> OpenWriter(const std::string& name,
   return OpenPointWriter(absl::StrCat(dir, "/points.", FormatName(*format)), *format);
 }
 
+// As FlagSet::Parse reports its own usage errors, naming the program as it was run.
+int UsageError(const char* program, absl::string_view message) {
+  std::fprintf(stderr, "%s: %s\nSee: %s --help\n", program, std::string(message).c_str(), program);
+  return kExitUsage;
+}
+
 int Fail(const char* program, const absl::Status& status) {
   std::fprintf(stderr, "%s: %s\n", program, status.ToString().c_str());
   return kExitFailure;
@@ -60,21 +66,17 @@ void PrintProgress(const ScanReport& r) {
 
 int RunSimulateCommand(int argc, char** argv) {
   const char* program = argc > 0 ? argv[0] : "scanforge-simulate";
-  absl::StatusOr<SimulateFlags> flags = ParseSimulateFlags(argc, argv);
-  if (!flags.ok()) {
-    std::fprintf(stderr, "%s: %s\nSee: %s --help\n", program,
-                 std::string(flags.status().message()).c_str(), program);
-    return kExitUsage;
+  SimulateFlags flags;
+  const cli::FlagSet flag_set = SimulateFlagSet(program, &flags);
+  const cli::ParsedCommandLine line = flag_set.Parse(argc, argv);
+  if (line.done()) return line.exit_code();
+  if (absl::Status status = CheckSimulateCommandLine(line.args(), flags); !status.ok()) {
+    return UsageError(program, status.message());
   }
-  if (flags->help) {
-    std::fputs(SimulateUsage(program).c_str(), stdout);
-    return 0;
+  if (absl::Status status = CheckFormat(flags.format); !status.ok()) {
+    return UsageError(program, absl::StrCat("--format: ", status.message()));
   }
-  if (absl::Status status = CheckFormat(flags->format); !status.ok()) {
-    std::fprintf(stderr, "%s: --format: %s\n", program, std::string(status.message()).c_str());
-    return kExitUsage;
-  }
-  const std::string& dir = flags->out_dir;
+  const std::string& dir = flags.out_dir;
   std::error_code error;
   std::filesystem::create_directories(dir, error);
   if (error) {
@@ -82,8 +84,8 @@ int RunSimulateCommand(int argc, char** argv) {
                              absl::StrCat("cannot create ", dir, ": ", error.message())));
   }
   std::unique_ptr<ScanSink> points;
-  if (flags->format != kNoPoints) {
-    absl::StatusOr<std::unique_ptr<PointWriter>> writer = OpenWriter(flags->format, dir);
+  if (flags.format != kNoPoints) {
+    absl::StatusOr<std::unique_ptr<PointWriter>> writer = OpenWriter(flags.format, dir);
     if (!writer.ok()) return Fail(program, writer.status());
     points = std::make_unique<PointWriterSink>(std::move(*writer));
   }
@@ -94,8 +96,8 @@ int RunSimulateCommand(int argc, char** argv) {
   if (points != nullptr) sinks.push_back(points.get());
   TeeSink sink(sinks);
 
-  flags->survey.on_scan = PrintProgress;
-  absl::StatusOr<SurveyResult> survey = SimulateSurvey(flags->survey, sink);
+  flags.survey.on_scan = PrintProgress;
+  absl::StatusOr<SurveyResult> survey = SimulateSurvey(flags.survey, sink);
   if (!survey.ok()) return Fail(program, survey.status());
   int64_t rays = 0, point_count = 0;
   for (const ScanStats& scan : survey->scans) {
@@ -108,11 +110,10 @@ int RunSimulateCommand(int argc, char** argv) {
                survey->stations.size(), survey->warehouse.mesh.triangle_count(),
                static_cast<double>(rays) * 1e-6, static_cast<double>(point_count) * 1e-6,
                survey->seconds, static_cast<double>(rays) * 1e-6 / survey->seconds,
-               flags->survey.threads);
+               flags.survey.threads);
 
   const absl::Time start = absl::Now();
-  if (absl::Status s = WriteGroundTruth(*survey, flags->survey, flags->ground_truth, dir);
-      !s.ok()) {
+  if (absl::Status s = WriteGroundTruth(*survey, flags.survey, flags.ground_truth, dir); !s.ok()) {
     return Fail(program, s);
   }
   std::fprintf(stderr, "ground truth in %.1f s; wrote %s\n",

@@ -1,25 +1,71 @@
 #include "tools/simulate/simulate_flags.h"
 
+#include <limits>
 #include <vector>
 
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
-#include "absl/strings/strip.h"
+#include "tools/simulate/layouts.h"
 
 namespace scanforge::simulate {
 namespace {
+
+using cli::FlagSet;
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 absl::Status BadValue(absl::string_view flag, absl::string_view value, absl::string_view want) {
   return absl::InvalidArgumentError(absl::StrCat("--", flag, "=", value, ": expected ", want));
 }
 
-absl::StatusOr<double> ParsePositive(absl::string_view flag, absl::string_view value) {
-  double out;
-  if (!absl::SimpleAtod(value, &out) || !(out > 0)) {
-    return BadValue(flag, value, "a number > 0");
-  }
-  return out;
+// A number in the flag's own unit, stored as `*target = value * scale` (millimetres as metres,
+// ppm as a fraction). `positive`: > lo rather than >= lo.
+struct Range {
+  double lo = 0;
+  double hi = kInfinity;
+  bool positive = false;
+};
+
+void AddNumber(FlagSet& set, absl::string_view name, double* target, double scale, Range range,
+               absl::string_view doc) {
+  const std::string flag(name);
+  set.Add(name,
+          FlagSet::Custom{
+              .value_name = "X",
+              .default_text = absl::StrCat(*target / scale),
+              .set = [=](absl::string_view value) -> absl::Status {
+                double parsed;
+                if (!absl::SimpleAtod(value, &parsed) ||
+                    !(range.positive ? parsed > range.lo : parsed >= range.lo) ||
+                    !(parsed <= range.hi)) {
+                  return BadValue(
+                      flag, value,
+                      range.hi == kInfinity
+                          ? absl::StrCat("a number ", range.positive ? ">" : ">=", " ", range.lo)
+                          : absl::StrCat("a number in [", range.lo, ", ", range.hi, "]"));
+                }
+                *target = parsed * scale;
+                return absl::OkStatus();
+              }},
+          doc);
+}
+
+void AddCount(FlagSet& set, absl::string_view name, int* target, int lo, absl::string_view doc) {
+  const std::string flag(name);
+  set.Add(name,
+          FlagSet::Custom{.value_name = "N",
+                          .default_text = absl::StrCat(*target),
+                          .set = [=](absl::string_view value) -> absl::Status {
+                            int parsed;
+                            if (!absl::SimpleAtoi(value, &parsed) || parsed < lo) {
+                              return BadValue(flag, value, absl::StrCat("an integer >= ", lo));
+                            }
+                            *target = parsed;
+                            return absl::OkStatus();
+                          }},
+          doc);
 }
 
 absl::Status ParseHall(absl::string_view value, HallOptions* hall) {
@@ -38,6 +84,8 @@ absl::Status ParseHall(absl::string_view value, HallOptions* hall) {
 }
 
 absl::Status ParseStations(absl::string_view value, StationOptions* stations) {
+  stations->count = 0;
+  stations->positions.clear();
   if (value == "auto") return absl::OkStatus();
   int count;
   if (absl::SimpleAtoi(value, &count)) {
@@ -57,94 +105,143 @@ absl::Status ParseStations(absl::string_view value, StationOptions* stations) {
   return absl::OkStatus();
 }
 
-absl::Status Apply(absl::string_view name, absl::string_view value, SimulateFlags* flags) {
-  SurveyOptions& survey = flags->survey;
-  if (name == "out") {
-    if (value.empty()) return BadValue(name, value, "a directory");
-    flags->out_dir = std::string(value);
-  } else if (name == "format") {
-    flags->format = std::string(value);
-  } else if (name == "seed") {
-    if (!absl::SimpleAtoi(value, &survey.seed)) return BadValue(name, value, "an integer");
-  } else if (name == "hall") {
-    return ParseHall(value, &survey.scene.hall);
-  } else if (name == "stations") {
-    return ParseStations(value, &survey.stations);
-  } else if (name == "station_spacing") {
-    absl::StatusOr<double> v = ParsePositive(name, value);
-    if (!v.ok()) return v.status();
-    survey.stations.spacing = *v;
-  } else if (name == "step_mrad") {
-    absl::StatusOr<double> v = ParsePositive(name, value);
-    if (!v.ok()) return v.status();
-    survey.scanner.step_mrad = *v;
-  } else if (name == "threads") {
-    if (!absl::SimpleAtoi(value, &survey.threads) || survey.threads < 1) {
-      return BadValue(name, value, "an integer >= 1");
+// One step for every scan, or a list cycled over the stations (mixed resolutions).
+absl::Status ParseSteps(absl::string_view value, SurveyOptions* survey) {
+  std::vector<double> steps;
+  for (absl::string_view item : absl::StrSplit(value, ',')) {
+    double step;
+    if (!absl::SimpleAtod(item, &step) || !(step > 0)) {
+      return BadValue("step_mrad", value, "a step > 0, or a list of them: 2.5,10");
     }
-  } else if (name == "grid_resolution") {
-    absl::StatusOr<double> v = ParsePositive(name, value);
-    if (!v.ok()) return v.status();
-    flags->ground_truth.grid_resolution = *v;
-  } else {
-    return absl::InvalidArgumentError(absl::StrCat("unknown flag --", name));
+    steps.push_back(step);
   }
+  survey->scanner.step_mrad = steps.front();
+  survey->station_steps_mrad = steps.size() > 1 ? steps : std::vector<double>();
   return absl::OkStatus();
 }
 
 }  // namespace
 
-absl::StatusOr<SimulateFlags> ParseSimulateFlags(int argc, char** argv) {
-  SimulateFlags flags;
-  for (int i = 1; i < argc; ++i) {
-    absl::string_view arg = argv[i];
-    if (arg == "--help" || arg == "-h" || arg == "--helpfull") {
-      flags.help = true;
-      return flags;
-    }
-    if (!absl::ConsumePrefix(&arg, "--")) {
-      return absl::InvalidArgumentError(absl::StrCat("unexpected argument '", arg, "'"));
-    }
-    std::string name;
-    absl::string_view value;
-    if (const size_t eq = arg.find('='); eq != absl::string_view::npos) {
-      name = std::string(arg.substr(0, eq));
-      value = arg.substr(eq + 1);
-    } else if (i + 1 < argc) {
-      name = std::string(arg);
-      value = argv[++i];
-    } else {
-      return absl::InvalidArgumentError(absl::StrCat("--", arg, " needs a value"));
-    }
-    for (char& c : name) {
-      if (c == '-') c = '_';
-    }
-    if (absl::Status status = Apply(name, value, &flags); !status.ok()) return status;
-  }
-  if (flags.out_dir.empty()) return absl::InvalidArgumentError("--out DIR is required");
-  return flags;
+FlagSet SimulateFlagSet(absl::string_view program, SimulateFlags* flags) {
+  SurveyOptions& survey = flags->survey;
+  ScannerOptions& scanner = survey.scanner;
+  FloorOptions& floor = survey.scene.floor;
+  FlagSet set({.name = std::string(program),
+               .summary = "simulates a terrestrial laser scanner survey of a procedural "
+                          "warehouse, with ground truth.",
+               .usage = "--out=DIR [flags]",
+               .details = "Writes points.<format>, labels.bin, floor_height.f32 + .json, "
+                          "floor_plan.json and survey.json; tools/simulate/README.md describes "
+                          "them. Progress goes to stderr.",
+               .example = absl::StrCat(program,
+                                       " --out=/tmp/survey --hall=30x20 --step_mrad=10 "
+                                       "--mixed_pixels=0.02 --tilt_deg=0.02")});
+  set.Add("out",
+          FlagSet::Custom{.value_name = "DIR",
+                          .set = [flags](absl::string_view value) -> absl::Status {
+                            if (value.empty()) return BadValue("out", value, "a directory");
+                            flags->out_dir = std::string(value);
+                            return absl::OkStatus();
+                          }},
+          "Output directory (created).");
+  set.Add("format", &flags->format,
+          "Points file: e57, ptx, las, ply, pcd, xyz, sfb (the simulator's own) or none.");
+  set.Add("threads",
+          FlagSet::Custom{.value_name = "N",
+                          .default_text = absl::StrCat(survey.threads),
+                          .set = [&survey](absl::string_view value) -> absl::Status {
+                            if (!absl::SimpleAtoi(value, &survey.threads) || survey.threads < 1) {
+                              return BadValue("threads", value, "an integer >= 1");
+                            }
+                            return absl::OkStatus();
+                          }},
+          "Ray-casting threads.");
+  AddNumber(set, "grid_resolution", &flags->ground_truth.grid_resolution, 1, {.positive = true},
+            "True floor height grid cell, m.");
+
+  set.Group("Scene");
+  set.Add("seed",
+          FlagSet::Custom{.value_name = "N",
+                          .default_text = absl::StrCat(survey.seed),
+                          .set = [&survey](absl::string_view value) -> absl::Status {
+                            if (!absl::SimpleAtoi(value, &survey.seed)) {
+                              return BadValue("seed", value, "an integer");
+                            }
+                            return absl::OkStatus();
+                          }},
+          "Drives the scene, the stations, the noise and the artefacts.");
+  set.Add("hall",
+          FlagSet::Custom{
+              .value_name = "LxW[xH]",
+              .default_text = "60x40x10",
+              .set = [&survey](
+                         absl::string_view value) { return ParseHall(value, &survey.scene.hall); }},
+          "Hall size in metres.");
+  set.Add("layout",
+          FlagSet::Custom{.value_name = "NAME",
+                          .default_text = "warehouse",
+                          .set = [&survey](absl::string_view value) -> absl::Status {
+                            absl::StatusOr<Layout> layout = ParseLayout(value);
+                            if (!layout.ok()) return BadValue("layout", value, LayoutNames());
+                            ApplyLayout(*layout, &survey.scene);
+                            return absl::OkStatus();
+                          }},
+          absl::StrCat("Floor plan: ", LayoutNames(), "."));
+  AddNumber(set, "ramp_slope", &floor.ramp_slope, 1, {.positive = true},
+            "Forklift ramp slope (0.15: 15 %).");
+  AddNumber(set, "ramp_rise", &floor.ramp_rise, 1, {}, "Forklift ramp rise, m (0: no ramp).");
+  AddNumber(set, "pit_depth", &floor.pit_depth, 1, {},
+            "Dock pit depth, m (0: no pit; 0.5 is a dock leveller's).");
+  AddNumber(set, "pit_side_run", &floor.pit_side_run, 1, {.positive = true},
+            "Horizontal run of the dock pit's sides, m: 0.01 is vertical, 0.5 sloped.");
+
+  set.Group("Stations");
+  set.Add("stations",
+          FlagSet::Custom{.value_name = "S",
+                          .default_text = "auto",
+                          .set =
+                              [&survey](absl::string_view value) {
+                                return ParseStations(value, &survey.stations);
+                              }},
+          "auto (a grid, see --station_spacing), a count N, or \"x,y;x,y;...\".");
+  AddNumber(set, "station_spacing", &survey.stations.spacing, 1, {.positive = true},
+            "Grid pitch of automatic stations, m.");
+  AddCount(set, "mezzanine_stations", &survey.stations.mezzanine_count, 0,
+           "Extra stations on the mezzanine deck, the tripod on the deck.");
+
+  set.Group("Scanner");
+  set.Add("step_mrad",
+          FlagSet::Custom{
+              .value_name = "X[,X...]",
+              .default_text = absl::StrCat(scanner.step_mrad),
+              .set = [&survey](absl::string_view value) { return ParseSteps(value, &survey); }},
+          "Angular step, mrad (1.2 is a real survey, 10-20 quick); a list is cycled over the "
+          "stations, for mixed resolutions.");
+  AddNumber(set, "range_noise_mm", &scanner.range_noise, 1e-3, {},
+            "Range noise sigma, mm, plus --range_noise_ppm of the range.");
+  AddNumber(set, "range_noise_ppm", &scanner.range_noise_per_m, 1e-6, {},
+            "Range noise sigma per range, ppm.");
+  AddNumber(set, "mixed_pixels", &scanner.mixed_pixel_fraction, 1, {.hi = 1},
+            "Fraction of rays returning a mixed pixel, blended between two surfaces.");
+  AddNumber(set, "outliers", &scanner.outlier_fraction, 1, {.hi = 1},
+            "Fraction of rays returning at a random range.");
+  AddNumber(set, "tilt_deg", &scanner.max_tilt_deg, 1, {.hi = 5},
+            "Largest residual tilt of a scan, degrees; the written pose stays level.");
+  AddNumber(set, "registration_mm", &survey.max_registration_shift, 1e-3, {},
+            "Largest registration shift of a scan's written pose, mm.");
+  AddNumber(set, "registration_deg", &survey.max_registration_turn_deg, 1, {},
+            "Largest registration turn of a scan's written pose, degrees.");
+  return set;
 }
 
-std::string SimulateUsage(absl::string_view program) {
-  return absl::StrCat(
-      program,
-      ": simulates a terrestrial laser scanner survey of a procedural warehouse, with ground "
-      "truth.\n\nUsage: ",
-      program,
-      " --out DIR [flags]\n\n"
-      "  --out DIR              output directory (created)\n"
-      "  --seed N               scene, stations and noise (default 1)\n"
-      "  --hall LxW[xH]         hall size in metres (default 60x40x10)\n"
-      "  --stations S           auto (a grid, see --station_spacing), a count N, or "
-      "\"x,y;x,y;...\"\n"
-      "  --station_spacing M    grid pitch of automatic stations (default 10)\n"
-      "  --step_mrad F          angular step (default 1.2, a real survey; 10-20 is quick)\n"
-      "  --format F             points file: e57 (default), ptx, las, ply, pcd, xyz, sfb, none\n"
-      "  --threads N            ray-casting threads (default 2)\n"
-      "  --grid_resolution M    true floor height grid cell (default 0.01)\n\n"
-      "Writes points.<format>, labels.bin, floor_height.f32 + .json, floor_plan.json, "
-      "survey.json;\n"
-      "tools/simulate/README.md describes them. Progress goes to stderr.\n");
+absl::Status CheckSimulateCommandLine(const std::vector<std::string>& args,
+                                      const SimulateFlags& flags) {
+  if (!args.empty()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("takes no arguments, got '", absl::StrJoin(args, " "), "'"));
+  }
+  if (flags.out_dir.empty()) return absl::InvalidArgumentError("--out=DIR is required");
+  return absl::OkStatus();
 }
 
 }  // namespace scanforge::simulate

@@ -2,19 +2,18 @@
 #define SCANFORGE_TOOLS_SIMULATE_SIMULATE_FLAGS_H_
 
 #include <string>
+#include <vector>
 
-#include "absl/status/statusor.h"
+#include "absl/status/status.h"
 #include "absl/strings/string_view.h"
+#include "common/cli/flag_set.h"
 #include "tools/simulate/ground_truth.h"
 #include "tools/simulate/survey.h"
 
 namespace scanforge::simulate {
 
-// The command line of `scanforge simulate` / `scanforge-simulate`. Parsed by hand rather than
-// with absl flags: those are process-wide, and inside the scanforge binary names like --out
-// already belong to other commands.
+// What the command line of `scanforge simulate` / `scanforge-simulate` sets.
 struct SimulateFlags {
-  bool help = false;
   std::string out_dir;
   // Points file: a format of common/formats/registry.h (e57, what ingest takes first, ptx, las,
   // ply, pcd, xyz), sfb (the simulator's own raw columns), or none (ground truth only).
@@ -23,10 +22,16 @@ struct SimulateFlags {
   GroundTruthOptions ground_truth;
 };
 
-// argv[0] is the program name. Accepts --name=value and --name value, dashes or underscores.
-// Errors are usage errors and name the flag.
-absl::StatusOr<SimulateFlags> ParseSimulateFlags(int argc, char** argv);
-std::string SimulateUsage(absl::string_view program);
+// The command's flags (cli::FlagSet), bound to `flags`, whose values when bound are the
+// defaults --help shows. `program` names the command in --help and errors ("scanforge
+// simulate"). Values are checked as they are parsed, so a bad one is a usage error naming its
+// flag. --layout sets the fixtures only (layouts.h), so it combines with every other flag in
+// any order.
+cli::FlagSet SimulateFlagSet(absl::string_view program, SimulateFlags* flags);
+
+// What a parse cannot check flag by flag: no positional arguments, --out given.
+absl::Status CheckSimulateCommandLine(const std::vector<std::string>& args,
+                                      const SimulateFlags& flags);
 
 }  // namespace scanforge::simulate
 

@@ -17,6 +17,9 @@ constexpr double kNudgeStep = 0.5;       // rings searched around a grid spot, m
 constexpr int kLloydIterations = 10;
 constexpr double kMinObjectDistance = 1.0;
 constexpr double kMaxObjectDistance = 20.0;
+// On the mezzanine a surveyor keeps the tripod this far from the railings and the goods, so the
+// steepest rays still land on the deck.
+constexpr double kDeckClearance = 1.2;
 
 // Open floor for a tripod: on the slab, `clearance` from the walls and from anything whose
 // height range reaches the scanner's.
@@ -31,6 +34,25 @@ bool IsTripodSpot(const Warehouse& warehouse, const Eigen::Vector2d& xy, double 
     if (ConvexDistance(f.polygon, xy) < clearance || ConvexContains(f.polygon, xy)) return false;
   }
   return true;
+}
+
+// Farthest-point sampling over `candidates` from the one nearest `start`.
+std::vector<Eigen::Vector2d> FarthestPoints(const std::vector<Eigen::Vector2d>& candidates,
+                                            const Eigen::Vector2d& start, int count) {
+  std::vector<double> nearest(candidates.size(), std::numeric_limits<double>::infinity());
+  size_t pick = 0;
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    if ((candidates[i] - start).norm() < (candidates[pick] - start).norm()) pick = i;
+  }
+  std::vector<Eigen::Vector2d> out;
+  while (static_cast<int>(out.size()) < count) {
+    out.push_back(candidates[pick]);
+    for (size_t i = 0; i < candidates.size(); ++i) {
+      nearest[i] = std::min(nearest[i], (candidates[i] - candidates[pick]).norm());
+    }
+    pick = std::max_element(nearest.begin(), nearest.end()) - nearest.begin();
+  }
+  return out;
 }
 
 std::vector<Eigen::Vector2d> GridStations(const Warehouse& warehouse, const StationOptions& options,
@@ -78,20 +100,7 @@ absl::StatusOr<std::vector<Eigen::Vector2d>> SpreadStations(const Warehouse& war
   // Farthest-point sampling from the middle of the hall spreads them, but into the corners;
   // Lloyd iterations over the candidates then move each to the middle of its share of the floor,
   // where a surveyor would put it. Candidates are the only positions, so each stays open floor.
-  const Eigen::Vector2d middle = box.center();
-  std::vector<double> nearest(candidates.size(), std::numeric_limits<double>::infinity());
-  size_t pick = 0;
-  for (size_t i = 0; i < candidates.size(); ++i) {
-    if ((candidates[i] - middle).norm() < (candidates[pick] - middle).norm()) pick = i;
-  }
-  std::vector<Eigen::Vector2d> out;
-  while (static_cast<int>(out.size()) < options.count) {
-    out.push_back(candidates[pick]);
-    for (size_t i = 0; i < candidates.size(); ++i) {
-      nearest[i] = std::min(nearest[i], (candidates[i] - candidates[pick]).norm());
-    }
-    pick = std::max_element(nearest.begin(), nearest.end()) - nearest.begin();
-  }
+  std::vector<Eigen::Vector2d> out = FarthestPoints(candidates, box.center(), options.count);
   for (int iteration = 0; iteration < kLloydIterations; ++iteration) {
     std::vector<Eigen::Vector2d> sum(out.size(), Eigen::Vector2d::Zero());
     std::vector<int> members(out.size(), 0);
@@ -117,6 +126,34 @@ absl::StatusOr<std::vector<Eigen::Vector2d>> SpreadStations(const Warehouse& war
 }
 
 }  // namespace
+
+absl::StatusOr<std::vector<Eigen::Vector2d>> PlaceDeckStations(const Warehouse& warehouse,
+                                                               const StationOptions& options) {
+  if (options.mezzanine_count <= 0) return std::vector<Eigen::Vector2d>();
+  if (!warehouse.mezzanine.has_value()) {
+    return absl::InvalidArgumentError(
+        "stations: mezzanine stations asked for, but the scene has no mezzanine");
+  }
+  const Deck& deck = *warehouse.mezzanine;
+  const Eigen::AlignedBox2d box = Bounds(deck.outline);
+  std::vector<Eigen::Vector2d> candidates;
+  for (double y = box.min().y() + kNudgeStep / 2; y < box.max().y(); y += kNudgeStep) {
+    for (double x = box.min().x() + kNudgeStep / 2; x < box.max().x(); x += kNudgeStep) {
+      const Eigen::Vector2d p(x, y);
+      if (InsetDepth(deck.outline, p) < kDeckClearance) continue;
+      const bool clear = std::all_of(deck.goods.begin(), deck.goods.end(), [&](const Polygon& g) {
+        return ConvexDistance(g, p) >= kDeckClearance;
+      });
+      if (clear) candidates.push_back(p);
+    }
+  }
+  if (static_cast<int>(candidates.size()) < options.mezzanine_count) {
+    return absl::InvalidArgumentError(absl::StrCat("stations: only ", candidates.size(),
+                                                   " open spots on the mezzanine for ",
+                                                   options.mezzanine_count, " stations"));
+  }
+  return FarthestPoints(candidates, box.center(), options.mezzanine_count);
+}
 
 absl::StatusOr<std::vector<Eigen::Vector2d>> PlaceStations(const Warehouse& warehouse,
                                                            const StationOptions& options,

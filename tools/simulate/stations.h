@@ -21,11 +21,17 @@ struct StationOptions {
   int count = 0;
   double spacing = 10.0;
   double clearance = 0.6;  // m from anything standing near a tripod in an automatic layout
+  // Extra stations on the mezzanine deck, spread over it, after the floor stations.
+  int mezzanine_count = 0;
 };
 
 absl::StatusOr<std::vector<Eigen::Vector2d>> PlaceStations(const Warehouse& warehouse,
                                                            const StationOptions& options,
                                                            double tripod_height);
+// options.mezzanine_count positions on the mezzanine deck, well inside its railings and clear of
+// the goods on it; an error when there is no deck or too little of it.
+absl::StatusOr<std::vector<Eigen::Vector2d>> PlaceDeckStations(const Warehouse& warehouse,
+                                                               const StationOptions& options);
 
 // The scan each moving object is present in: one a person or forklift could plausibly have
 // been seen from (1-20 m from the tripod, not on it), drawn at random; -1 when no station fits.

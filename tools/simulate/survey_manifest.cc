@@ -7,6 +7,13 @@
 #include "tools/simulate/scan_grid.h"
 
 namespace scanforge::simulate {
+namespace {
+
+void WriteRotation(const Eigen::Quaterniond& q, JsonWriter* json) {
+  json->BeginArray().Number(q.w()).Number(q.x()).Number(q.y()).Number(q.z()).EndArray();
+}
+
+}  // namespace
 
 absl::Status WriteSurveyManifest(const SurveyResult& survey, const SurveyOptions& options,
                                  const std::string& path) {
@@ -38,6 +45,19 @@ absl::Status WriteSurveyManifest(const SurveyResult& survey, const SurveyOptions
       .Number(s.range_noise_per_m)
       .Key("max_incidence_deg")
       .Number(s.max_incidence_deg)
+      .Key("mixed_pixel_fraction")
+      .Number(s.mixed_pixel_fraction)
+      .Key("outlier_fraction")
+      .Number(s.outlier_fraction)
+      .Key("max_tilt_deg")
+      .Number(s.max_tilt_deg)
+      .EndObject();
+  json.Key("registration_error")
+      .BeginObject()
+      .Key("max_shift")
+      .Number(options.max_registration_shift)
+      .Key("max_turn_deg")
+      .Number(options.max_registration_turn_deg)
       .EndObject();
 
   json.Key("labels").BeginArray();
@@ -53,6 +73,9 @@ absl::Status WriteSurveyManifest(const SurveyResult& survey, const SurveyOptions
     const Station& station = survey.stations[i];
     const ScanStats& stats = survey.scans[i];
     const Eigen::Quaterniond rotation(Eigen::AngleAxisd(station.yaw, Eigen::Vector3d::UnitZ()));
+    ScannerOptions scanner = s;
+    scanner.step_mrad = station.step_mrad;
+    const ScanGrid scan_grid(scanner);
     json.BeginObject()
         .Key("index")
         .Int(static_cast<int64_t>(i))
@@ -64,14 +87,26 @@ absl::Status WriteSurveyManifest(const SurveyResult& survey, const SurveyOptions
         .Point(station.origin)
         .Key("yaw_deg")
         .Number(station.yaw * 180 / M_PI)
-        .Key("rotation_wxyz")
-        .BeginArray()
-        .Number(rotation.w())
-        .Number(rotation.x())
-        .Number(rotation.y())
-        .Number(rotation.z())
-        .EndArray()
-        .Key("rays")
+        .Key("rotation_wxyz");
+    WriteRotation(rotation, &json);
+    json.Key("surface")
+        .String(station.on_mezzanine ? "mezzanine" : "floor")
+        .Key("base_z")
+        .Number(station.base_z)
+        .Key("step_mrad")
+        .Number(station.step_mrad)
+        .Key("rows")
+        .Int(scan_grid.rows())
+        .Key("columns")
+        .Int(scan_grid.columns())
+        .Key("tilt_deg")
+        .Number(Eigen::AngleAxisd(station.tilt).angle() * 180 / M_PI)
+        .Key("true_rotation_wxyz");
+    WriteRotation(station.TruePose().rotation, &json);
+    json.Key("registered_origin").Point(station.registered.translation);
+    json.Key("registered_rotation_wxyz");
+    WriteRotation(station.registered.rotation, &json);
+    json.Key("rays")
         .Int(stats.rays)
         .Key("points")
         .Int(stats.points)

@@ -3,6 +3,7 @@
 #include "tools/simulate/clutter.h"
 #include "tools/simulate/floor_mesh.h"
 #include "tools/simulate/hall.h"
+#include "tools/simulate/machines.h"
 #include "tools/simulate/platforms.h"
 #include "tools/simulate/racks.h"
 #include "tools/simulate/random.h"
@@ -16,7 +17,8 @@ enum Stream : uint64_t {
   kRackStream,
   kMezzanineStream,
   kClutterStream,
-  kMovingStream
+  kMovingStream,
+  kMachineStream,
 };
 
 bool IsConvex(const Polygon& polygon) {
@@ -64,8 +66,10 @@ absl::StatusOr<Warehouse> GenerateWarehouse(const WarehouseOptions& options, uin
   Random rack_rng(StreamSeed(seed, kRackStream));
   AddRacks(options.racks, length, width, rack_rng, &scene);
   Random mezzanine_rng(StreamSeed(seed, kMezzanineStream));
-  AddMezzanine(options.mezzanine, length, width, mezzanine_rng, &scene);
+  warehouse.mezzanine = AddMezzanine(options.mezzanine, length, width, mezzanine_rng, &scene);
   AddDock(options.dock, length, width, &scene);
+  Random machine_rng(StreamSeed(seed, kMachineStream));
+  AddMachines(options.machines, machine_rng, &scene);
   AddColumns(options.hall, &scene);
   Random clutter_rng(StreamSeed(seed, kClutterStream));
   AddClutter(options.clutter, clutter_rng, &scene);

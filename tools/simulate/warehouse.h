@@ -2,12 +2,14 @@
 #define SCANFORGE_TOOLS_SIMULATE_WAREHOUSE_H_
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "absl/status/statusor.h"
 #include "tools/simulate/floor_model.h"
 #include "tools/simulate/footprint.h"
 #include "tools/simulate/moving_objects.h"
+#include "tools/simulate/platforms.h"
 #include "tools/simulate/triangle_mesh.h"
 #include "tools/simulate/warehouse_options.h"
 
@@ -28,6 +30,7 @@ struct Warehouse {
   TriangleMesh mesh;
   std::vector<Footprint> footprints;
   std::vector<MovingObject> moving_objects;
+  std::optional<Deck> mezzanine;  // its deck, where there is one
 
   // The true floor surface (also under things standing on it).
   double FloorHeight(double x, double y) const { return floor.Height(x, y); }

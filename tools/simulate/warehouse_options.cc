@@ -40,8 +40,8 @@ absl::Status WarehouseOptions::Validate() const {
                          racks.levels < 0 || racks.level_height <= 0)) {
     return absl::InvalidArgumentError("racks: depth, bay_width and level_height must be > 0");
   }
-  if (clutter.count < 0 || moving.count < 0) {
-    return absl::InvalidArgumentError("clutter and moving-object counts must be >= 0");
+  if (clutter.count < 0 || moving.count < 0 || machines.count < 0) {
+    return absl::InvalidArgumentError("clutter, machine and moving-object counts must be >= 0");
   }
   return floor.Validate();
 }

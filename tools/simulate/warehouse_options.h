@@ -5,6 +5,7 @@
 #include "tools/simulate/clutter.h"
 #include "tools/simulate/floor_model.h"
 #include "tools/simulate/hall.h"
+#include "tools/simulate/machines.h"
 #include "tools/simulate/moving_objects.h"
 #include "tools/simulate/platforms.h"
 #include "tools/simulate/racks.h"
@@ -12,7 +13,8 @@
 namespace scanforge::simulate {
 
 // Everything that shapes the procedural warehouse. The defaults are a 60 m x 40 m x 10 m hall
-// with every feature on; each part's defaults are documented in its own header. Fixtures are
+// with every feature on; each part's defaults are documented in its own header, other floor
+// plans in layouts.h. Fixtures are
 // laid out in zones given as fractions of the hall, so other hall sizes keep the same plan, and
 // a fixture that does not fit a small hall is left out.
 struct WarehouseOptions {
@@ -21,6 +23,7 @@ struct WarehouseOptions {
   RackOptions racks;
   MezzanineOptions mezzanine;
   DockOptions dock;
+  MachineOptions machines;
   ClutterOptions clutter;
   MovingObjectOptions moving;
 
