@@ -82,7 +82,7 @@ ABSL_FLAG(int32_t, timeout_s, 300, "Wall-clock limit of one PMF run, seconds.");
 ABSL_FLAG(bool, ours, true, "Also run our segmentation (EvaluateGround) on the same scene.");
 ABSL_FLAG(bool, derive_lengths, true,
           "Our voxel, radii and grid from the survey's spacing, as the job's defaults.");
-ABSL_FLAG(double, max_floor_slope, 0.02,
+ABSL_FLAG(double, max_floor_slope, 0.15,
           "Our GroundOptions::max_floor_slope (0.02: I_max, the thesis).");
 ABSL_FLAG(double, max_floor_step, 0.03, "Our GroundOptions::max_floor_step, m.");
 ABSL_FLAG(int64_t, tile_cache_mib, 768, "GroundOptions::tile_cache_bytes for our run, MiB.");
@@ -564,12 +564,20 @@ int Main(int argc, char** argv) {
         EvaluateGround(scene, options, dir + "/ours", false, absl::GetFlag(FLAGS_derive_lengths));
     Row row;
     row.method = "ours";
-    row.resolution = absl::StrFormat("%g mm voxel, tau %g m", quality->options.voxel_size * 1e3,
-                                     quality->options.grow_radius);
     if (!quality.ok()) {
       row.seconds = "failed";
       row.note = quality.status().ToString();
     } else {
+      row.resolution = absl::StrFormat("%g mm voxel, tau %g m", quality->options.voxel_size * 1e3,
+                                       quality->options.grow_radius);
+      std::string by_label;
+      for (int label = 0; label < simulate::kLabelCount; ++label) {
+        const uint64_t n = quality->confusion.false_positive_by_label[label];
+        if (n == 0) continue;
+        absl::StrAppend(&by_label, by_label.empty() ? "" : ", ",
+                        simulate::LabelName(static_cast<simulate::Label>(label)), " ", n);
+      }
+      std::printf("  ours false positives by label: %s\n", by_label.c_str());
       row.points_in = quality->confusion.total();
       row.ground_out = quality->confusion.true_positive + quality->confusion.false_positive;
       row.seconds = absl::StrFormat("%.1f", quality->segment_seconds + quality->classify_seconds);

@@ -25,9 +25,10 @@ struct GroundOptions {
   // keeps surfaces within atan(max(ν I_max, 2 max_floor_slope)) of level, and the region grow
   // steps to a point when the step is no steeper than max_floor_slope and no higher than
   // max_floor_step: pallets, boxes, beams, truck beds and decks stand on faces far higher than
-  // that. max_floor_slope = I_max (the default) gives the thesis's method; 0.15 takes 15 % ramps
-  // but costs precision on clutter (services/ground/README.md has the figures).
-  double max_floor_slope = 0.02;
+  // that; and it takes the steeper step only onto a point whose own plane leans past the thesis's
+  // θ_max (a ramp's surface): a wall's or a box's foot fits level (the crease refit) and is
+  // reached only within I_max. max_floor_slope = I_max gives the thesis's method.
+  double max_floor_slope = 0.15;
   double max_floor_step = 0.03;
   double max_ramp_rise = 0.5;
 

@@ -235,7 +235,7 @@ TileClasses ClassifyVoxels(const TileWindow& window, const GroundTiles& tiles,
     if (foot[TileWindow::kCenter][i]) {
       v.foot = static_cast<uint32_t>(classes.feet.size());
       classes.feet.push_back(
-          FitFloor(window, i, options.wall_foot_floor_radius, options.floor_slope(),
+          FitFloor(window, i, options.wall_foot_floor_radius, options.max_slope(),
                    [&](int slot, uint32_t j) { return ground(slot, j) && !foot[slot][j]; }));
     }
     classes.voxels[i] = v;
@@ -402,8 +402,9 @@ absl::Status GroundSegmentation::FilterNormals(const GroundMonitor& monitor, Gro
   PhaseTimer timer(phase);
   NormalFilterOptions options;
   options.radius = options_.normal_radius;
+  options.level_angle_rad = std::atan(options_.normal_nu * options_.max_slope());
   options.max_angle_rad =
-      std::atan(std::max(options_.normal_nu * options_.max_slope(), 2 * options_.max_floor_slope));
+      std::max(options.level_angle_rad, std::atan(2 * options_.max_floor_slope));
   options.min_neighbours = options_.normal_min_neighbours;
   options.crease_margin = options_.normal_crease_margin;
   std::atomic<uint64_t> kept{0}, dropped{0}, without{0}, creases{0};
@@ -417,7 +418,8 @@ absl::Status GroundSegmentation::FilterNormals(const GroundMonitor& monitor, Gro
     if (absl::Status s = CheckStop(monitor); !s.ok()) return s;
     absl::StatusOr<TileWindow> window = TileWindow::Load(*cache_, states[t]->coord);
     if (!window.ok()) return window.status();
-    const NormalFilterCounts counts = scanforge::FilterNormals(*window, options, states[t]->keep);
+    const NormalFilterCounts counts =
+        scanforge::FilterNormals(*window, options, states[t]->keep, states[t]->sloped);
     seeds.Add(*states[t], window->center());
     kept += counts.kept + counts.without_normal;
     dropped += counts.dropped;
@@ -458,7 +460,8 @@ absl::Status GroundSegmentation::GrowGround(const GroundMonitor& monitor, Ground
   for (const auto& state : tiles_.all()) kept += state->keep.Count();
   RegionGrowOptions options;
   options.radius = options_.grow_radius;
-  options.max_slope = options_.floor_slope();
+  options.max_slope = options_.max_slope();
+  options.floor_slope = options_.floor_slope();
   options.max_step = options_.max_floor_step;
   options.threads = options_.threads;
   options.check_stop = monitor.check_stop;

@@ -15,6 +15,7 @@ namespace scanforge {
 struct GroundTileState {
   TileCoord coord;
   TileBits keep;    // passed the normal filter (phase 4)
+  TileBits sloped;  // of keep: on a surface leaning past the thesis's θ_max (a ramp's)
   TileBits member;  // in the ground region R (phase 5, ξ of 3.11)
   // The candidates' xy extent (world), so the height grid is framed without a pass over them.
   double min_x = 0, min_y = 0, max_x = 0, max_y = 0;
@@ -26,6 +27,7 @@ class GroundTiles {
     auto state = std::make_unique<GroundTileState>();
     state->coord = coord;
     state->keep = TileBits(candidates);
+    state->sloped = TileBits(candidates);
     state->member = TileBits(candidates);
     GroundTileState& ref = *state;
     index_[coord] = states_.size();

@@ -76,16 +76,24 @@ Fit FitPlane(const Moments& m, int min_neighbours, double min_cos) {
 }  // namespace
 
 NormalFilterCounts FilterNormals(const TileWindow& window, const NormalFilterOptions& options,
-                                 TileBits& keep) {
+                                 TileBits& keep, TileBits& sloped) {
   const CandidateTile& tile = window.center();
   const double min_cos = std::cos(options.max_angle_rad);
+  const bool slopes =
+      options.level_angle_rad > 0 && options.level_angle_rad < options.max_angle_rad;
+  const double level_cos = slopes ? std::cos(options.level_angle_rad) : min_cos;
   const float max_rise = static_cast<float>(std::tan(options.max_angle_rad));
   const float margin = static_cast<float>(options.crease_margin);
   NormalFilterCounts counts;
   for (uint32_t i = 0; i < tile.size(); ++i) {
     const double x = tile.WorldX(i), y = tile.WorldY(i), z = tile.z[i];
     const Moments all = SphereMoments(window, x, y, tile.z[i], options.radius);
-    Fit fit = FitPlane(all, options.min_neighbours, min_cos);
+    Fit fit = FitPlane(all, options.min_neighbours, level_cos);
+    bool is_sloped = false;
+    if (fit == Fit::kSteep && slopes) {
+      fit = FitPlane(all, options.min_neighbours, min_cos);
+      is_sloped = fit == Fit::kLevel;
+    }
     if (fit == Fit::kSteep) {
       // Where the floor meets a wall or an object, the sphere holds points of both and the fit
       // leans although the point lies on level floor. Refit over the neighbours that are within
@@ -109,6 +117,10 @@ NormalFilterCounts FilterNormals(const TileWindow& window, const NormalFilterOpt
     } else if (fit == Fit::kLevel) {
       ++counts.kept;
       keep.Set(i);
+      if (is_sloped) {
+        ++counts.sloped;
+        sloped.Set(i);
+      }
     } else {
       ++counts.dropped;
     }

@@ -217,6 +217,7 @@ absl::StatusOr<uint64_t> GrowRegion(const std::vector<GroundSeed>& seeds, Ground
     for (const auto& [tile, index] : seed.band) plant(tile, index);
   }
   const float max_slope = static_cast<float>(options.max_slope);
+  const float floor_slope = static_cast<float>(std::max(options.floor_slope, options.max_slope));
   const float max_step = static_cast<float>(options.max_step);
   absl::Mutex error_mu;
   absl::Status error;
@@ -331,10 +332,15 @@ absl::StatusOr<uint64_t> GrowRegion(const std::vector<GroundSeed>& seeds, Ground
                   const float dx = t.x[i] - qx, dy = t.y[i] - qy, dz = t.z[i] - kz;
                   const float d2 = dx * dx + dy * dy;
                   if (d2 + dz * dz >= r2) continue;
-                  // (3.10): the step to the member must be less steep than I_max (ours: the
-                  // floor's slope, and no higher than a step a floor has).
-                  if (dz * dz >= max_slope * max_slope * d2 || std::abs(dz) >= max_step) continue;
+                  // (3.10): the step to the member must be less steep than I_max, or (ours)
+                  // than the floor's slope onto a point of a sloped surface (a ramp), and no
+                  // higher than a step a floor has. A wall's or a box's foot fits level (the
+                  // crease refit), so only I_max lets the grow onto it.
+                  if (std::abs(dz) >= max_step || dz * dz >= floor_slope * floor_slope * d2) {
+                    continue;
+                  }
                   const uint32_t index = t.Source(i);
+                  if (dz * dz >= max_slope * max_slope * d2 && !state->sloped.Test(index)) continue;
                   if (!state->keep.Test(index) || !state->member.TestAndSet(index)) continue;
                   ++added;
                   if (left > 0) --left;

@@ -59,9 +59,10 @@ class SeedFinder {
 };
 
 struct RegionGrowOptions {
-  double radius = 0.05;     // τ
-  double max_slope = 0.02;  // steepest step to a neighbour (the thesis: I_max)
-  double max_step = 1e9;    // highest step to a neighbour, m
+  double radius = 0.05;       // τ
+  double max_slope = 0.02;    // steepest step to a neighbour (I_max, 3.10)
+  double floor_slope = 0.02;  // steepest step to a sloped neighbour (a ramp's), >= max_slope
+  double max_step = 1e9;      // highest step to a neighbour, m
   int threads = 2;
   std::function<absl::Status()> check_stop;        // may be empty
   std::function<void(uint64_t members)> progress;  // may be empty; called now and then

@@ -257,8 +257,9 @@ TEST(NormalFilterTest, KeepsLevelDropsSteep) {
   for (int tx : {0, 1}) {
     absl::StatusOr<TileWindow> window = TileWindow::Load(*cache, {tx, 0});
     ASSERT_TRUE(window.ok());
-    TileBits keep(window->center().size());
-    NormalFilterCounts counts = FilterNormals(*window, options, keep);
+    TileBits keep(window->center().size()), sloped(window->center().size());
+    NormalFilterCounts counts = FilterNormals(*window, options, keep, sloped);
+    EXPECT_EQ(counts.sloped, 0u);  // no level_angle_rad: nothing is a ramp
     EXPECT_EQ(counts.kept + counts.dropped + counts.without_normal, window->center().size());
     if (tx == 0) {
       EXPECT_EQ(counts.dropped, 0u);
@@ -411,7 +412,7 @@ StripsOutcome SegmentStrips(int64_t capacity) {
     absl::StatusOr<TileWindow> window = TileWindow::Load(*cache, state->coord);
     EXPECT_TRUE(window.ok()) << window.status();
     if (!window.ok()) continue;
-    FilterNormals(*window, normals, state->keep);
+    FilterNormals(*window, normals, state->keep, state->sloped);
     finder.Add(*state, window->center());
   }
   const CandidateCache::Traffic filtered = cache->traffic();
