@@ -12,9 +12,18 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "common/raster/grid_source.h"
+#include "services/ground/fill/gap_closing.h"
+#include "services/ground/fill/provenance.h"
 
 namespace scanforge {
 namespace {
+
+// A cell's state while FillGapsInWindow decides and fills (bits).
+constexpr uint8_t kOpen = 1;      // counts as on the grid's border (GapWindow::open_edge)
+constexpr uint8_t kSelected = 2;  // to fill
+constexpr uint8_t kEnclosed = 4;  // selected as part of an enclosed gap
+constexpr uint8_t kVisited = 8;   // reached by the search for groups to fill
 
 // Neighbour directions: west, east, south, north.
 constexpr int kDirections = 4;
@@ -87,10 +96,12 @@ class GapSolver {
  public:
   explicit GapSolver(const GapFillOptions& options) : options_(options) {}
 
-  // Fills one gap whose cells (ascending grid indices) carry their position in `cells` in
-  // `local_index`. Returns false, leaving the cells empty, when no data cell borders the gap.
+  // Fills one group of cells to fill (ascending grid indices, each marked kSelected in `state`),
+  // which carry their position in `cells` in `local_index`. Returns false, leaving the cells
+  // empty, when no data cell borders the group.
   bool Fill(HeightGrid& grid, const std::vector<int64_t>& cells,
-            const std::vector<int32_t>& local_index, int& iterations) {
+            const std::vector<int32_t>& local_index, const std::vector<uint8_t>& state,
+            int& iterations) {
     const int width = grid.width();
     std::vector<float>& values = grid.values();
     const int n = static_cast<int>(cells.size());
@@ -109,17 +120,19 @@ class GapSolver {
         const int c = col + kDx[d];
         const int r = row + kDy[d];
         if (!grid.frame().Contains(c, r)) continue;  // grid border: zero-slope edge
-        top.diag[i] += 1;
         const int64_t index = static_cast<int64_t>(r) * width + c;
         const float v = values[index];
         if (std::isnan(v)) {
-          // A no-data neighbour belongs to the same 4-connected component.
+          // A cell left empty is an edge like the border's.
+          if ((state[index] & kSelected) == 0) continue;
+          // A neighbour to fill belongs to the same 4-connected group.
           top.neighbour[i][d] = local_index[index];
           top.weight[i][d] = 1;
         } else {
           rhs_[i] += v;
           data_count_[i] += 1;
         }
+        top.diag[i] += 1;
       }
       total_sum += rhs_[i];
       total_count += data_count_[i];
@@ -283,6 +296,10 @@ absl::Status Validate(const HeightGrid& grid, const GapFillOptions& options) {
     return absl::InvalidArgumentError(
         absl::StrCat("max_hole_area_m2 must be finite and >= 0, got ", options.max_hole_area_m2));
   }
+  if (!std::isfinite(options.max_gap_width_m) || options.max_gap_width_m < 0) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("max_gap_width_m must be finite and >= 0, got ", options.max_gap_width_m));
+  }
   if (!(options.tolerance > 0 && options.tolerance < 1)) {
     return absl::InvalidArgumentError(
         absl::StrCat("tolerance must be in (0, 1), got ", options.tolerance));
@@ -323,83 +340,161 @@ absl::Status Validate(const HeightGrid& grid, const GapFillOptions& options) {
   return absl::OkStatus();
 }
 
+// Collects into `cells` the 4-connected component of `seed` among the cells for which
+// member(index) holds, marking each with mark(index) (which must make member false).
+template <typename Member, typename Mark>
+void Collect(const GridFrame& frame, int64_t seed, Member&& member, Mark&& mark,
+             std::vector<int64_t>& cells, std::vector<int64_t>& stack) {
+  cells.clear();
+  mark(seed);
+  stack.push_back(seed);
+  while (!stack.empty()) {
+    const int64_t index = stack.back();
+    stack.pop_back();
+    cells.push_back(index);
+    const int col = static_cast<int>(index % frame.width);
+    const int row = static_cast<int>(index / frame.width);
+    for (int d = 0; d < kDirections; ++d) {
+      const int c = col + kDx[d];
+      const int r = row + kDy[d];
+      if (!frame.Contains(c, r)) continue;
+      const int64_t next = static_cast<int64_t>(r) * frame.width + c;
+      if (member(next)) {
+        mark(next);
+        stack.push_back(next);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 absl::StatusOr<GapFillStats> FillGaps(HeightGrid& grid, const GapFillOptions& options,
-                                      const GapScope& scope) {
+                                      std::vector<uint8_t>* provenance) {
+  if (absl::Status status = Validate(grid, options); !status.ok()) return status;
+  const GridFrame& frame = grid.frame();
+  GapWindow known;
+  if (options.max_gap_width_m > 0) {
+    absl::StatusOr<std::vector<uint8_t>> narrow =
+        NarrowGapCells(InMemoryGridSource(grid), {0, 0, frame.width, frame.height},
+                       ClosingRadiusCells(options.max_gap_width_m, frame.resolution));
+    if (!narrow.ok()) return narrow.status();
+    known.narrow = *std::move(narrow);
+  }
+  std::vector<uint8_t> measured;
+  if (provenance != nullptr) {
+    measured.resize(grid.values().size());
+    for (size_t i = 0; i < measured.size(); ++i) measured[i] = !std::isnan(grid.values()[i]);
+  }
+  absl::StatusOr<GapFillStats> stats = FillGapsInWindow(grid, options, GapScope(), known);
+  if (!stats.ok() || provenance == nullptr) return stats;
+  provenance->resize(measured.size());
+  for (size_t i = 0; i < measured.size(); ++i) {
+    (*provenance)[i] = ProvenanceOf(measured[i], !std::isnan(grid.values()[i]),
+                                    !known.narrow.empty() && known.narrow[i]);
+  }
+  return stats;
+}
+
+absl::StatusOr<GapFillStats> FillGapsInWindow(HeightGrid& grid, const GapFillOptions& options,
+                                              const GapScope& scope, const GapWindow& known) {
   const auto start = std::chrono::steady_clock::now();
   if (absl::Status status = Validate(grid, options); !status.ok()) return status;
+  const GridFrame& frame = grid.frame();
+  const int64_t cell_count = frame.cells();
+  if (!known.narrow.empty() && static_cast<int64_t>(known.narrow.size()) != cell_count) {
+    return absl::InvalidArgumentError(absl::StrCat("narrow-gap mask of ", known.narrow.size(),
+                                                   " cells for a window of ", cell_count));
+  }
+  for (const auto& [index, height] : known.open_edge) {
+    if (index < 0 || index >= cell_count || !std::isnan(grid.values()[index])) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("open edge cell ", index, " is not a no-data cell of the window"));
+    }
+  }
 
   GapFillStats stats;
   std::vector<float>& values = grid.values();
   const int width = grid.width();
   const int height = grid.height();
-  const int64_t cell_count = grid.frame().cells();
-  const double cell_area = grid.frame().resolution * grid.frame().resolution;
+  const double cell_area = frame.resolution * frame.resolution;
   // Slack so that a gap of exactly max_hole_area_m2 is not lost to rounding of cells * area.
   const double max_area = options.max_hole_area_m2 * (1 + 1e-9);
+  auto in_scope = [&](int64_t index) {
+    return scope.Contains(static_cast<int>(index % width), static_cast<int>(index / width));
+  };
+  auto narrow = [&](int64_t index) { return !known.narrow.empty() && known.narrow[index] != 0; };
 
-  // Visited marker during the component search, the cell's index within its gap afterwards.
+  std::vector<uint8_t> state(cell_count, 0);
+  for (const auto& [index, height] : known.open_edge) state[index] = kOpen;
+  // Which cells to fill: whole enclosed gaps, and the narrow cells of the others.
+  // local_index: visited marker here, each cell's index within its group when it is solved.
   std::vector<int32_t> local_index;
   std::vector<int64_t> cells, stack;
-  GapSolver solver(options);
   for (int64_t seed = 0; seed < cell_count; ++seed) {
-    if (!std::isnan(values[seed])) continue;
+    if (!std::isnan(values[seed])) {
+      stats.cells_measured += in_scope(seed);
+      continue;
+    }
     if (local_index.empty()) local_index.assign(cell_count, -1);
     if (local_index[seed] != -1) continue;
-
-    // 4-connected flood fill of the no-data component around `seed`.
-    cells.clear();
-    bool touches_border = false;
-    stack.push_back(seed);
-    local_index[seed] = 0;
-    while (!stack.empty()) {
-      const int64_t index = stack.back();
-      stack.pop_back();
-      cells.push_back(index);
+    Collect(
+        frame, seed, [&](int64_t i) { return local_index[i] == -1 && std::isnan(values[i]); },
+        [&](int64_t i) { local_index[i] = 0; }, cells, stack);
+    bool touches_border = false, inside = false;
+    for (int64_t index : cells) {
       const int col = static_cast<int>(index % width);
       const int row = static_cast<int>(index / width);
-      if (col == 0 || row == 0 || col == width - 1 || row == height - 1) touches_border = true;
-      for (int d = 0; d < kDirections; ++d) {
-        const int c = col + kDx[d];
-        const int r = row + kDy[d];
-        if (!grid.frame().Contains(c, r)) continue;
-        const int64_t next = static_cast<int64_t>(r) * width + c;
-        if (local_index[next] == -1 && std::isnan(values[next])) {
-          local_index[next] = 0;
-          stack.push_back(next);
-        }
-      }
+      touches_border = touches_border || col == 0 || row == 0 || col == width - 1 ||
+                       row == height - 1 || (state[index] & kOpen) != 0;
+      inside = inside || in_scope(index);
     }
+    if (!inside) continue;
+    if (touches_border && !options.fill_border_holes) {
+      for (int64_t index : cells) {
+        if (narrow(index)) state[index] |= kSelected;
+      }
+      continue;
+    }
+    stats.holes_found += in_scope(seed);
+    if (options.max_hole_area_m2 > 0 && static_cast<double>(cells.size()) * cell_area > max_area) {
+      continue;
+    }
+    for (int64_t index : cells) state[index] |= kSelected | kEnclosed;
+  }
+  // Narrow cells at the window's edge take the overview's height: the bound of a narrow gap that
+  // runs on beyond the window.
+  for (const auto& [index, height] : known.open_edge) {
+    if ((state[index] & kSelected) == 0 || std::isnan(height)) continue;
+    values[index] = height;
+    state[index] = 0;
+  }
 
-    const int64_t size = static_cast<int64_t>(cells.size());
-    const bool counted =
-        scope.Contains(static_cast<int>(seed % width), static_cast<int>(seed / width));
-    int64_t inside = 0;  // the gap's cells inside the scope
+  GapSolver solver(options);
+  for (int64_t seed = 0; seed < cell_count; ++seed) {
+    if ((state[seed] & (kSelected | kVisited)) != kSelected) continue;
+    Collect(
+        frame, seed, [&](int64_t i) { return (state[i] & (kSelected | kVisited)) == kSelected; },
+        [&](int64_t i) { state[i] |= kVisited; }, cells, stack);
+    int64_t inside = 0, inside_narrow = 0;
     for (int64_t index : cells) {
-      inside += scope.Contains(static_cast<int>(index % width), static_cast<int>(index / width));
+      if (!in_scope(index)) continue;
+      ++inside;
+      inside_narrow += narrow(index);
     }
     if (inside == 0) continue;
-    if (touches_border && !options.fill_border_holes) {
-      stats.cells_left_empty += inside;
-      continue;
-    }
-    stats.holes_found += counted;
-    if (options.max_hole_area_m2 > 0 && static_cast<double>(size) * cell_area > max_area) {
-      stats.cells_left_empty += inside;
-      continue;
-    }
     std::sort(cells.begin(), cells.end());
-    for (int64_t i = 0; i < size; ++i) local_index[cells[i]] = static_cast<int32_t>(i);
+    for (size_t i = 0; i < cells.size(); ++i) local_index[cells[i]] = static_cast<int32_t>(i);
     int iterations = 0;
-    if (!solver.Fill(grid, cells, local_index, iterations)) {
-      stats.cells_left_empty += inside;
-      continue;
-    }
-    stats.holes_filled += counted;
+    if (!solver.Fill(grid, cells, local_index, state, iterations)) continue;
+    // An enclosed gap is one group by itself: it holds every no-data cell around it.
+    if ((state[seed] & kEnclosed) != 0) stats.holes_filled += in_scope(seed);
     stats.cells_filled += inside;
+    stats.cells_interpolated += inside_narrow;
     stats.max_iterations = std::max(stats.max_iterations, iterations);
   }
+  for (int64_t i = 0; i < cell_count; ++i)
+    stats.cells_left_empty += std::isnan(values[i]) && in_scope(i);
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return stats;
 }

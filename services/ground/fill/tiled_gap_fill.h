@@ -4,6 +4,7 @@
 #include "absl/status/statusor.h"
 #include "common/raster/grid_file.h"
 #include "common/raster/grid_source.h"
+#include "services/ground/fill/byte_grid_file.h"
 #include "services/ground/fill/gap_fill.h"
 
 namespace scanforge {
@@ -19,6 +20,14 @@ namespace scanforge {
 // FillGaps with the same options — so blocks of one large gap join without a seam but follow the
 // overview at their window's edge. Where the overview itself has no data (its gap touches the
 // border or exceeds max_hole_area_m2) the fine gap is left empty, as FillGaps leaves it.
+//
+// The narrow-gap rule's closing is computed first, block by block with ClosingHalo cells around
+// each (2 m at 1 cm for the default 2 m width), so it is the whole grid's; it waits in the
+// provenance file for the fill, which then writes the codes over it. A narrow gap that runs out
+// of a window (the rings of a sparse scan cover the floor) is bounded by the overview at the
+// window's edge; whether a gap there is enclosed comes from an overview filled by the enclosed
+// rule alone, so a wide gap that opens to the outside through a narrow one is not taken for
+// enclosed.
 struct TiledGapFillOptions {
   GapFillOptions gaps;
   // Block side. The solver's memory follows the gap cells in a window: with 1024-cell blocks
@@ -32,9 +41,12 @@ struct TiledGapFillOptions {
   int threads = 2;
 };
 
-// Fills `heights` into `out` (same frame; every cell written). Stats as FillGaps's, counted per
-// block (a gap wider than a window may count in each block it reaches); seconds over the call.
+// Fills `heights` into `out` and writes every cell's GridProvenance code into `provenance` (both
+// of the same frame; every cell written). Stats as FillGaps's: the cell counts from the codes,
+// the gaps counted per block (a gap wider than a window may count in each block it reaches);
+// seconds over the call.
 absl::StatusOr<GapFillStats> FillGapsTiled(const GridSource& heights, GridFile& out,
+                                           ByteGridFile& provenance,
                                            const TiledGapFillOptions& options);
 
 }  // namespace scanforge

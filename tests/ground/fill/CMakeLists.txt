@@ -1,3 +1,3 @@
-add_executable(gap_fill_test gap_fill_test.cc tiled_gap_fill_test.cc)
+add_executable(gap_fill_test gap_fill_test.cc tiled_gap_fill_test.cc narrow_gap_test.cc)
 target_link_libraries(gap_fill_test PRIVATE scanforge_ground_fill GTest::gtest_main)
 gtest_discover_tests(gap_fill_test DISCOVERY_TIMEOUT 60)

@@ -233,8 +233,11 @@ TEST(GapFillTest, BorderComponentsAreLeftEmptyUnlessAsked) {
   ASSERT_EQ(Punch(grid, inner), 900);
   const HeightGrid before = grid;
 
+  // The enclosed rule alone: the narrow-gap rule would close the 25 cm notch (narrow_gap_test.cc).
+  GapFillOptions enclosed_only;
+  enclosed_only.max_gap_width_m = 0;
   HeightGrid filled = grid;
-  absl::StatusOr<GapFillStats> stats = FillGaps(filled, GapFillOptions{});
+  absl::StatusOr<GapFillStats> stats = FillGaps(filled, enclosed_only);
   ASSERT_TRUE(stats.ok()) << stats.status();
   EXPECT_EQ(stats->holes_found, 1);
   EXPECT_EQ(stats->holes_filled, 1);

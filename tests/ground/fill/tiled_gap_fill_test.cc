@@ -7,6 +7,7 @@
 
 #include "common/raster/grid_file.h"
 #include "common/raster/grid_source.h"
+#include "services/ground/fill/byte_grid_file.h"
 #include "tests/testing/temp_dir.h"
 
 namespace scanforge {
@@ -55,18 +56,24 @@ double Plane(const GridFrame& frame, int col, int row) {
 TEST(TiledGapFillTest, MatchesTheWholeGridFillAndBoundsLargeGapsByTheOverview) {
   TempDir dir;
   const HeightGrid input = PunchedFloor();
+  // The enclosed rule alone, so that the notch open to the border stays empty; the narrow-gap rule
+  // block by block is narrow_gap_test.cc's.
+  TiledGapFillOptions options;
+  options.gaps.max_gap_width_m = 0;
+  options.block_cells = 512;
+  options.halo_cells = 128;
   HeightGrid whole = input;
-  absl::StatusOr<GapFillStats> whole_stats = FillGaps(whole, GapFillOptions());
+  absl::StatusOr<GapFillStats> whole_stats = FillGaps(whole, options.gaps);
   ASSERT_TRUE(whole_stats.ok()) << whole_stats.status();
 
   absl::StatusOr<std::unique_ptr<GridFile>> out =
       GridFile::Create(dir.path() + "/filled.f32", input.frame());
   ASSERT_TRUE(out.ok());
-  TiledGapFillOptions options;
-  options.block_cells = 512;
-  options.halo_cells = 128;
+  absl::StatusOr<std::unique_ptr<ByteGridFile>> provenance =
+      ByteGridFile::Create(dir.path() + "/provenance.u8", input.frame());
+  ASSERT_TRUE(provenance.ok());
   const InMemoryGridSource source(input);
-  absl::StatusOr<GapFillStats> stats = FillGapsTiled(source, **out, options);
+  absl::StatusOr<GapFillStats> stats = FillGapsTiled(source, **out, **provenance, options);
   ASSERT_TRUE(stats.ok()) << stats.status();
   HeightGrid tiled(input.frame());
   ASSERT_TRUE((*out)->Read(0, 0, 1500, 1300, tiled.values().data()).ok());
@@ -110,7 +117,21 @@ TEST(TiledGapFillTest, RejectsAnOutputOfAnotherFrame) {
   other.width -= 1;
   absl::StatusOr<std::unique_ptr<GridFile>> out = GridFile::Create(dir.path() + "/o.f32", other);
   ASSERT_TRUE(out.ok());
-  EXPECT_EQ(FillGapsTiled(InMemoryGridSource(input), **out, TiledGapFillOptions()).status().code(),
+  absl::StatusOr<std::unique_ptr<ByteGridFile>> provenance =
+      ByteGridFile::Create(dir.path() + "/p.u8", input.frame());
+  ASSERT_TRUE(provenance.ok());
+  EXPECT_EQ(FillGapsTiled(InMemoryGridSource(input), **out, **provenance, TiledGapFillOptions())
+                .status()
+                .code(),
+            absl::StatusCode::kInvalidArgument);
+  absl::StatusOr<std::unique_ptr<GridFile>> right =
+      GridFile::Create(dir.path() + "/r.f32", input.frame());
+  absl::StatusOr<std::unique_ptr<ByteGridFile>> wrong =
+      ByteGridFile::Create(dir.path() + "/w.u8", other);
+  ASSERT_TRUE(right.ok() && wrong.ok());
+  EXPECT_EQ(FillGapsTiled(InMemoryGridSource(input), **right, **wrong, TiledGapFillOptions())
+                .status()
+                .code(),
             absl::StatusCode::kInvalidArgument);
 }
 
