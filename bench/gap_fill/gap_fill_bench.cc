@@ -7,6 +7,9 @@
 //       holed grid as DIR/holes.sgrd (SAGA GIS native grid) for saga_cmd and DIR/ours.sgrd.
 //   gap_fill_bench --resolution=0.01 --evaluate=FILLED.sgrd --method=NAME --seconds=T
 //       rebuilds the same floor and prints the row for a grid some other tool filled.
+//   gap_fill_bench --resolution=0.01 --pattern=rings
+//       the same floor seen by a sparse survey (rings of data around 12 stations): the enclosed
+//       rule alone, then the narrow-gap rule whole and block by block.
 #include <unistd.h>
 
 #include <algorithm>
@@ -33,9 +36,10 @@
 #include "absl/strings/str_split.h"
 #include "absl/strings/string_view.h"
 #include "common/raster/grid_file.h"
+#include "common/raster/height_grid.h"
+#include "services/ground/fill/byte_grid_file.h"
 #include "services/ground/fill/gap_fill.h"
 #include "services/ground/fill/tiled_gap_fill.h"
-#include "common/raster/height_grid.h"
 
 ABSL_FLAG(double, resolution, 0.01, "grid resolution in metres");
 ABSL_FLAG(uint64_t, seed, 7, "seed of the hole layout and the noise");
@@ -45,6 +49,8 @@ ABSL_FLAG(std::string, evaluate, "", "SAGA grid filled by another tool to evalua
 ABSL_FLAG(std::string, method, "other", "name printed for --evaluate");
 ABSL_FLAG(double, seconds, 0, "wall time printed for --evaluate");
 ABSL_FLAG(bool, header, false, "print the table header first");
+ABSL_FLAG(std::string, pattern, "holes",
+          "holes: the floor with holes (SAGA comparison); rings: a sparse survey's scan rings");
 
 namespace scanforge {
 namespace {
@@ -319,6 +325,87 @@ void PrintRow(const std::string& method, const Floor& floor, const HeightGrid& f
   std::fflush(stdout);
 }
 
+// The same floor seen by a sparse survey (about 10 mrad): 12 stations on a 10 m lattice each see
+// it as one-cell rings from the blind disk's edge at 0.9 m out to 10 m, 10 cm apart there and
+// widening to 50 cm, in every direction but where the floor's holes hide it and along a 6 cm break
+// east of each station, which opens the gaps between the rings to the border.
+Floor MakeRingFloor(double resolution, uint64_t seed) {
+  Floor floor = MakeFloor(resolution, seed, 0);
+  const GridFrame& frame = floor.holes.frame();
+  std::vector<double> radii;
+  for (double r = 0.9; r <= 10; r += 0.1 + 0.4 * std::min(1.0, (r - 0.9) / 6)) radii.push_back(r);
+  std::vector<bool> seen(frame.cells(), false);
+  for (double sx = 5; sx < kFloorWidth; sx += 10) {
+    for (double sy = 5; sy < kFloorHeight; sy += 10) {
+      for (int row = 0; row < frame.height; ++row) {
+        for (int col = 0; col < frame.width; ++col) {
+          const double dx = frame.CenterX(col) - sx, dy = frame.CenterY(row) - sy;
+          const double d = std::hypot(dx, dy);
+          // A 6 cm occlusion break east of each station (a pipe, a cable): it runs through the
+          // next station's rings to the border and opens the gaps between them.
+          if (d > 10.01 || (dx > 0 && std::abs(dy) < 0.03)) continue;
+          const auto ring = std::lower_bound(radii.begin(), radii.end(), d - 0.75 * resolution);
+          if (ring != radii.end() && std::abs(*ring - d) < 0.75 * resolution) {
+            seen[static_cast<size_t>(row) * frame.width + col] = true;
+          }
+        }
+      }
+    }
+  }
+  floor.hole_cells = 0;
+  for (size_t i = 0; i < seen.size(); ++i) {
+    const bool hole = floor.hole[i] || !seen[i];
+    if (hole) floor.holes.values()[i] = HeightGrid::kNoData;
+    floor.hole[i] = hole;
+    floor.hole_cells += hole;
+  }
+  return floor;
+}
+
+// Rows for the ring floor: the enclosed rule alone (as before max_gap_width_m), then the default
+// narrow-gap rule on the whole grid and block by block as the ground job runs it.
+int RingRows(double resolution) {
+  const Floor floor = MakeRingFloor(resolution, absl::GetFlag(FLAGS_seed));
+  GapFillOptions enclosed_only;
+  enclosed_only.max_gap_width_m = 0;
+  for (const GapFillOptions& options : {enclosed_only, GapFillOptions{}}) {
+    HeightGrid filled = floor.holes;
+    absl::StatusOr<GapFillStats> stats = FillGaps(filled, options);
+    if (!stats.ok()) {
+      absl::FPrintF(stderr, "FillGaps: %s\n", stats.status().ToString());
+      return 1;
+    }
+    PrintRow(options.max_gap_width_m > 0 ? "FillGaps rings, 2 m" : "FillGaps rings, enclosed only",
+             floor, filled, stats->seconds);
+  }
+  const std::string base =
+      std::filesystem::temp_directory_path() / absl::StrCat("gap_fill_bench.", getpid());
+  absl::StatusOr<std::unique_ptr<GridFile>> out =
+      GridFile::Create(base + ".f32", floor.holes.frame());
+  absl::StatusOr<std::unique_ptr<ByteGridFile>> provenance =
+      ByteGridFile::Create(base + ".u8", floor.holes.frame());
+  absl::StatusOr<GapFillStats> stats = out.ok() && provenance.ok()
+                                           ? FillGapsTiled(InMemoryGridSource(floor.holes), **out,
+                                                           **provenance, TiledGapFillOptions{})
+                                           : (out.ok() ? provenance.status() : out.status());
+  absl::StatusOr<HeightGrid> tiled =
+      stats.ok() ? ReadWindow(**out, 0, 0, floor.holes.width(), floor.holes.height())
+                 : stats.status();
+  std::filesystem::remove(base + ".f32");
+  std::filesystem::remove(base + ".u8");
+  if (!tiled.ok()) {
+    absl::FPrintF(stderr, "FillGapsTiled: %s\n", tiled.status().ToString());
+    return 1;
+  }
+  absl::FPrintF(stderr,
+                "FillGapsTiled rings: %d measured, %d interpolated, %d filled in wide enclosed "
+                "gaps, %d empty\n",
+                stats->cells_measured, stats->cells_interpolated,
+                stats->cells_filled - stats->cells_interpolated, stats->cells_left_empty);
+  PrintRow("FillGapsTiled rings, 2 m", floor, *tiled, stats->seconds);
+  return 0;
+}
+
 int Main() {
   const double resolution = absl::GetFlag(FLAGS_resolution);
   if (!(resolution >= 0.005 && resolution <= 1)) {
@@ -331,6 +418,11 @@ int Main() {
     absl::PrintF("|%s|%s|%s|%s|%s|%s|%s|%s|\n", std::string(30, '-'), std::string(9, '-'),
                  std::string(19, '-'), std::string(12, '-'), std::string(12, '-'),
                  std::string(10, '-'), std::string(10, '-'), std::string(10, '-'));
+  }
+  if (absl::GetFlag(FLAGS_pattern) == "rings") return RingRows(resolution);
+  if (absl::GetFlag(FLAGS_pattern) != "holes") {
+    absl::FPrintF(stderr, "--pattern must be holes or rings\n");
+    return 2;
   }
   const Floor floor =
       MakeFloor(resolution, absl::GetFlag(FLAGS_seed), absl::GetFlag(FLAGS_noise_mm));
@@ -371,14 +463,18 @@ int Main() {
       std::filesystem::temp_directory_path() / absl::StrCat("gap_fill_bench.", getpid(), ".f32");
   absl::StatusOr<std::unique_ptr<GridFile>> tiled_file =
       GridFile::Create(tiled_path, floor.holes.frame());
+  absl::StatusOr<std::unique_ptr<ByteGridFile>> provenance_file =
+      ByteGridFile::Create(tiled_path + ".u8", floor.holes.frame());
   absl::StatusOr<GapFillStats> tiled_stats =
-      tiled_file.ok()
-          ? FillGapsTiled(InMemoryGridSource(floor.holes), **tiled_file, TiledGapFillOptions{})
-          : tiled_file.status();
+      tiled_file.ok() && provenance_file.ok()
+          ? FillGapsTiled(InMemoryGridSource(floor.holes), **tiled_file, **provenance_file,
+                          TiledGapFillOptions{})
+          : (tiled_file.ok() ? provenance_file.status() : tiled_file.status());
   absl::StatusOr<HeightGrid> tiled =
       tiled_stats.ok() ? ReadWindow(**tiled_file, 0, 0, floor.holes.width(), floor.holes.height())
                        : tiled_stats.status();
   std::filesystem::remove(tiled_path);
+  std::filesystem::remove(tiled_path + ".u8");
   if (!tiled.ok()) {
     absl::FPrintF(stderr, "FillGapsTiled: %s\n", tiled.status().ToString());
     return 1;

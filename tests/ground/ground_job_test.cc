@@ -86,7 +86,7 @@ TEST_F(GroundJobTest, WritesEveryDeliverable) {
   std::set<std::string> names;
   for (const auto& entry : fs::directory_iterator(out)) names.insert(entry.path().filename());
   EXPECT_EQ(names, std::set<std::string>(report->files().begin(), report->files().end()));
-  EXPECT_EQ(names.size(), 8u);
+  EXPECT_EQ(names.size(), 9u);
   EXPECT_EQ(report->survey_points(), survey->record().point_count());
   // Walls and ceiling hold most returns; the floor some 10 % in this hall.
   EXPECT_GT(report->ground_points(), report->survey_points() / 20);
@@ -180,8 +180,30 @@ TEST_F(GroundJobTest, WritesEveryDeliverable) {
   }
   EXPECT_GT(checked, 1000);
   EXPECT_GT(close, checked * 99 / 100);
-  EXPECT_NE(ReadFileToString(out + "/height_grid.json", "meta")->find("\"resolution\": 0.01"),
-            std::string::npos);
+  const std::string meta = *ReadFileToString(out + "/height_grid.json", "meta");
+  EXPECT_NE(meta.find("\"resolution\": 0.01"), std::string::npos);
+  EXPECT_NE(meta.find("\"file\": \"height_grid_provenance.u8\""), std::string::npos) << meta;
+  EXPECT_NE(meta.find("\"2\": \"interpolated"), std::string::npos) << meta;
+
+  // The provenance raster: a byte a cell, no data exactly where the grid is NaN, counted as the
+  // report counts.
+  absl::StatusOr<std::string> provenance =
+      ReadFileToString(out + "/height_grid_provenance.u8", "provenance");
+  ASSERT_TRUE(provenance.ok());
+  ASSERT_EQ(provenance->size(), static_cast<size_t>(grid.width()) * grid.height());
+  int64_t codes[4] = {0, 0, 0, 0};
+  for (size_t i = 0; i < provenance->size(); ++i) {
+    const uint8_t code = static_cast<uint8_t>((*provenance)[i]);
+    ASSERT_LE(code, 3) << i;
+    ASSERT_EQ(code == 0, std::isnan(z[i])) << i;
+    ++codes[code];
+  }
+  EXPECT_EQ(codes[0], grid.cells_empty());
+  EXPECT_EQ(codes[1], grid.cells_measured());
+  EXPECT_EQ(codes[2], grid.cells_interpolated());
+  EXPECT_EQ(codes[3], grid.cells_filled());
+  EXPECT_GT(codes[1], 0);
+  EXPECT_GT(codes[2], 0);
 
   // The maps decode, at the size the layout plans.
   MapLayout layout = PlanMapLayout(
@@ -193,6 +215,51 @@ TEST_F(GroundJobTest, WritesEveryDeliverable) {
     EXPECT_EQ(image.cols, layout.image_width_px) << name;
     EXPECT_EQ(image.rows, layout.image_height_px) << name;
   }
+}
+
+// A sparse survey (10 mrad: floor points on rings 10-50 cm apart beyond ~8 m, an unmeasured disk
+// under each station): the filled grid covers the floor between the rings, not the rings alone.
+// What the region grow does not reach (here 75 % of the level points: its 5 cm step does not
+// bridge such rings) stays no data, gaps wider than max_gap_width_m that run to the border.
+TEST_F(GroundJobTest, SparseSurveyGridIsFilledBetweenTheRings) {
+  simulate::SurveyOptions scene = QualityScene(16, 12, 10);
+  scene.stations.spacing = 6;
+  absl::StatusOr<simulate::SurveyResult> truth = SimulateIntoStore(scene, store_, "sparse");
+  ASSERT_TRUE(truth.ok()) << truth.status();
+  absl::StatusOr<SurveyReader> survey = SurveyReader::Open(store_, "sparse");
+  ASSERT_TRUE(survey.ok());
+  const std::string out = dir_.path() + "/out";
+  absl::StatusOr<v1::GroundReport> report =
+      RunGroundJob(*survey, GroundJobOptions(), out, GroundMonitor());
+  ASSERT_TRUE(report.ok()) << report.status();
+  const v1::GroundGridReport& grid = report->grid();
+  const std::string raster = *ReadFileToString(out + "/height_grid.f32", "grid");
+  const std::string provenance = *ReadFileToString(out + "/height_grid_provenance.u8", "codes");
+  ASSERT_EQ(provenance.size(), static_cast<size_t>(grid.width()) * grid.height());
+  const float* z = reinterpret_cast<const float*>(raster.data());
+  int64_t floor = 0, covered = 0, measured = 0, close = 0;
+  for (int row = 0; row < grid.height(); row += 3) {
+    for (int col = 0; col < grid.width(); col += 3) {
+      const size_t i = static_cast<size_t>(row) * grid.width() + col;
+      const double x = grid.origin_x() + (col + 0.5) * grid.resolution();
+      const double y = grid.origin_y() + (row + 0.5) * grid.resolution();
+      if (!truth->warehouse.IsFloorAt(x, y)) continue;
+      ++floor;
+      measured += provenance[i] == 1;
+      if (std::isnan(z[i])) continue;
+      ++covered;
+      close += std::abs(z[i] - truth->warehouse.FloorHeight(x, y)) < 0.003;
+    }
+  }
+  std::printf(
+      "sparse: %lld floor cells sampled, %.1f %% measured, %.1f %% with a height, %.1f %% "
+      "of those within 3 mm\n",
+      static_cast<long long>(floor), 100.0 * measured / floor, 100.0 * covered / floor,
+      100.0 * close / covered);
+  // On this scene: 1.2 % measured, 8.2 % with a height.
+  EXPECT_LT(measured, floor / 50);
+  EXPECT_GT(covered, 5 * measured);
+  EXPECT_GT(close, covered * 98 / 100);
 }
 
 TEST_F(GroundJobTest, SurveyWithoutOriginsFailsAndWritesNothing) {
@@ -246,6 +313,13 @@ TEST(GroundJobOptionsTest, ParamsDefaultAndValidate) {
   lanes_without_table.set_lanes("lane,x,y\nA,0,0\nA,5,0\n");
   EXPECT_NE(GroundJobOptionsFromParams(lanes_without_table).status().message().find("lanes"),
             std::string::npos);
+  EXPECT_EQ(defaults->fill.gaps.max_gap_width_m, 2);
+  v1::GroundParams width;
+  width.set_max_gap_width_m(-0.5);
+  EXPECT_NE(GroundJobOptionsFromParams(width).status().message().find("max_gap_width_m"),
+            std::string::npos);
+  width.set_max_gap_width_m(0.5);
+  EXPECT_EQ(GroundJobOptionsFromParams(width)->fill.gaps.max_gap_width_m, 0.5);
   v1::GroundParams preset;
   preset.set_flatness_preset("din18202-row9");
   EXPECT_EQ(GroundJobOptionsFromParams(preset).status().code(), absl::StatusCode::kInvalidArgument);

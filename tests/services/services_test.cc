@@ -89,6 +89,8 @@ TEST(ParamDefaultsTest, GroundParamsAgreeWithGroundJobOptions) {
   EXPECT_EQ(x.threads, y.threads);
   EXPECT_EQ(x.tile_cache_bytes, y.tile_cache_bytes);
   EXPECT_DOUBLE_EQ(a->fill.gaps.max_hole_area_m2, b->fill.gaps.max_hole_area_m2);
+  EXPECT_DOUBLE_EQ(a->fill.gaps.max_gap_width_m, b->fill.gaps.max_gap_width_m);
+  EXPECT_DOUBLE_EQ(a->fill.gaps.max_gap_width_m, GapFillOptions().max_gap_width_m);
   EXPECT_DOUBLE_EQ(a->deviation_window_m, b->deviation_window_m);
   EXPECT_DOUBLE_EQ(a->regions.tolerance_m, b->regions.tolerance_m);
   EXPECT_EQ(a->classified_las, b->classified_las);

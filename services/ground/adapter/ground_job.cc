@@ -18,6 +18,7 @@
 #include "common/util/memory.h"
 #include "common/util/scoped_directory.h"
 #include "services/ground/analysis/deviation_map.h"
+#include "services/ground/fill/provenance.h"
 
 namespace scanforge {
 namespace {
@@ -84,15 +85,27 @@ uint32_t CommonFields(const SurveyReader& survey) {
   return fields;
 }
 
-// The frame beside the height grid (the grid itself is written in place by the gap filling).
-absl::Status WriteHeightGridMeta(const GridFrame& f, Staging& staging) {
+// The frame beside the height grid and its provenance raster (both written in place by the gap
+// filling), and what the provenance codes mean.
+absl::Status WriteHeightGridMeta(const GridFrame& f, double max_gap_width_m, Staging& staging) {
   return staging.Write(
       kHeightGridMetaFile,
       absl::StrCat(
           "{\n  \"format\": \"float32 little-endian, row-major, row 0 = south (lowest y)\",\n",
           "  \"nodata\": \"NaN\",\n  \"origin_x\": ", f.origin_x, ",\n  \"origin_y\": ", f.origin_y,
-          ",\n  \"resolution\": ", f.resolution, ",\n  \"width\": ", f.width,
-          ",\n  \"height\": ", f.height, "\n}\n"));
+          ",\n  \"resolution\": ", f.resolution, ",\n  \"width\": ", f.width, ",\n  \"height\": ",
+          f.height, ",\n  \"provenance\": {\n    \"file\": \"", kHeightGridProvenanceFile,
+          "\",\n    \"format\": \"uint8, one byte a cell, row-major, row 0 = south, the height "
+          "grid's frame\",\n    \"max_gap_width_m\": ",
+          max_gap_width_m, ",\n    \"codes\": {\n      \"", int{kProvenanceNoData},
+          "\": \"no data\",\n      \"", int{kProvenanceMeasured},
+          "\": \"measured: a ground point fell in the cell\",\n      \"",
+          int{kProvenanceInterpolated},
+          "\": \"interpolated: filled inside a gap no wider than max_gap_width_m (scan-line gaps, "
+          "a station's blind disk, small shadows)\",\n      \"",
+          int{kProvenanceFilled},
+          "\": \"filled: inside a gap enclosed by floor, where it is wider than "
+          "max_gap_width_m\"\n    }\n  }\n}\n"));
 }
 
 void AddFinding(const FlatnessFinding& worst, v1::GroundFlatnessFinding& out) {
@@ -193,6 +206,12 @@ absl::StatusOr<GroundJobOptions> GroundJobOptionsFromParams(const v1::GroundPara
   if (absl::Status s = g.Validate(); !s.ok()) return s;
   if (p.max_hole_area_m2() < 0) return absl::InvalidArgumentError("max_hole_area_m2: must be >= 0");
   o.fill.gaps.max_hole_area_m2 = p.max_hole_area_m2();
+  // Up to 10 m: the closing's blocks carry a halo of the width, so their memory grows with its
+  // square (10 m at 1 cm: 2.5 k² cells a thread).
+  if (!(p.max_gap_width_m() >= 0 && p.max_gap_width_m() <= 10)) {
+    return absl::InvalidArgumentError("max_gap_width_m: 0 (the default, 2 m) to 10 m");
+  }
+  o.fill.gaps.max_gap_width_m = Or(p.max_gap_width_m(), o.fill.gaps.max_gap_width_m);
   o.deviation_window_m = Or(p.deviation_window(), o.deviation_window_m);
   if (o.deviation_window_m < 2 * g.grid_resolution || o.deviation_window_m > 100) {
     return absl::InvalidArgumentError("deviation_window: two grid cells to 100 m");
@@ -347,7 +366,10 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
   absl::StatusOr<std::unique_ptr<GridFile>> filled =
       GridFile::Create(staging->Add(kHeightGridFile), frame);
   if (!filled.ok()) return filled.status();
-  absl::StatusOr<GapFillStats> fill = FillGapsTiled(**lowest, **filled, options.fill);
+  absl::StatusOr<std::unique_ptr<ByteGridFile>> provenance =
+      ByteGridFile::Create(staging->Add(kHeightGridProvenanceFile), frame);
+  if (!provenance.ok()) return provenance.status();
+  absl::StatusOr<GapFillStats> fill = FillGapsTiled(**lowest, **filled, **provenance, options.fill);
   if (!fill.ok()) return fill.status();
   lowest->reset();
   std::filesystem::remove(lowest_path);
@@ -357,8 +379,9 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
   grid.set_resolution(frame.resolution);
   grid.set_width(frame.width);
   grid.set_height(frame.height);
-  grid.set_cells_measured(result->phases.back().points_out);
-  grid.set_cells_filled(fill->cells_filled);
+  grid.set_cells_measured(fill->cells_measured);
+  grid.set_cells_interpolated(fill->cells_interpolated);
+  grid.set_cells_filled(fill->cells_filled - fill->cells_interpolated);
   grid.set_cells_empty(fill->cells_left_empty);
   grid.set_holes_filled(fill->holes_filled);
   grid.set_fill_seconds(fill->seconds);
@@ -368,7 +391,12 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
   // The grid and the maps (thesis §2.5.1).
   if (monitor.progress) monitor.progress("maps", 0, "");
   if (absl::Status s = (*filled)->Sync(); !s.ok()) return s;
-  if (absl::Status s = WriteHeightGridMeta(frame, *staging); !s.ok()) return s;
+  if (absl::Status s = (*provenance)->Sync(); !s.ok()) return s;
+  provenance->reset();
+  if (absl::Status s = WriteHeightGridMeta(frame, options.fill.gaps.max_gap_width_m, *staging);
+      !s.ok()) {
+    return s;
+  }
   absl::StatusOr<std::unique_ptr<GridFile>> deviation =
       GridFile::Create(staging->Path("deviation.f32"), frame);
   if (!deviation.ok()) return deviation.status();

@@ -40,6 +40,7 @@ inline constexpr char kClassifiedLasFile[] = "classified.las";
 inline constexpr char kGroundE57File[] = "ground.e57";
 inline constexpr char kHeightGridFile[] = "height_grid.f32";
 inline constexpr char kHeightGridMetaFile[] = "height_grid.json";
+inline constexpr char kHeightGridProvenanceFile[] = "height_grid_provenance.u8";
 inline constexpr char kHeightMapFile[] = "height_map.png";
 inline constexpr char kDeviationMapFile[] = "deviation_map.png";
 inline constexpr char kAnalysisMapFile[] = "ground_analysis.png";
