@@ -50,6 +50,7 @@
 #include "services/ground/ground_options.h"
 #include "services/ground/ground_segmentation.h"
 #include "tools/simulate/labels.h"
+#include "tools/simulate/layouts.h"
 #include "tools/simulate/scan_sink.h"
 #include "tools/simulate/survey.h"
 
@@ -80,6 +81,22 @@ ABSL_FLAG(std::string, exact_voxels_mm, "200,100,50,25,10",
           "0 means every point. Empty: no exact runs.");
 ABSL_FLAG(int32_t, timeout_s, 300, "Wall-clock limit of one PMF run, seconds.");
 ABSL_FLAG(bool, ours, true, "Also run our segmentation (EvaluateGround) on the same scene.");
+ABSL_FLAG(std::string, layout, "warehouse", "Simulator layout (tools/simulate/layouts.h).");
+ABSL_FLAG(bool, steep_floor, false,
+          "The simulator's own floor instead of QualityScene's gentle one: a 6 % ramp (or "
+          "--ramp_slope), the drain channel, 2 % sections.");
+ABSL_FLAG(double, ramp_slope, 0, "With --steep_floor: the ramp's slope (0: the simulator's 6 %).");
+ABSL_FLAG(double, pit_depth, 0, "A dock pit this deep (m); 0: none.");
+ABSL_FLAG(double, mixed_pixels, 0, "Fraction of rays returning a mixed pixel.");
+ABSL_FLAG(double, outliers, 0, "Fraction of rays returning an outlier.");
+ABSL_FLAG(double, tilt_deg, 0, "Scanners' residual tilt, at most (degrees).");
+ABSL_FLAG(double, registration_mm, 0, "Registration error of each scan's pose, at most (mm).");
+ABSL_FLAG(double, registration_deg, 0, "Registration error of each scan's pose, at most (deg).");
+ABSL_FLAG(double, range_noise_mm, 1, "Scanner range noise, constant part (mm, 1 sigma).");
+ABSL_FLAG(double, range_noise_ppm, 10, "Scanner range noise per range (ppm).");
+ABSL_FLAG(std::vector<std::string>, station_steps_mrad, {},
+          "Mixed resolutions: the stations' steps, cycled (empty: --step_mrad for all).");
+ABSL_FLAG(int32_t, mezzanine_stations, 0, "Stations on the mezzanine deck.");
 ABSL_FLAG(bool, derive_lengths, true,
           "Our voxel, radii and grid from the survey's spacing, as the job's defaults.");
 ABSL_FLAG(double, max_floor_slope, 0.15,
@@ -463,6 +480,39 @@ void PrintTable(const std::vector<Row>& rows) {
   std::fflush(stdout);
 }
 
+// The robustness matrix's knobs (tools/simulate/README.md) on top of QualityScene.
+absl::Status ApplyRobustnessFlags(simulate::SurveyOptions& scene) {
+  absl::StatusOr<simulate::Layout> layout = simulate::ParseLayout(absl::GetFlag(FLAGS_layout));
+  if (!layout.ok()) return layout.status();
+  if (*layout != simulate::Layout::kWarehouse) {
+    // A layout sets the fixtures only; QualityScene's floor and hall stay.
+    simulate::ApplyLayout(*layout, &scene.scene);
+  }
+  if (absl::GetFlag(FLAGS_steep_floor)) {
+    scene.scene.floor = simulate::FloorOptions();
+    if (absl::GetFlag(FLAGS_ramp_slope) > 0) {
+      scene.scene.floor.ramp_slope = absl::GetFlag(FLAGS_ramp_slope);
+    }
+  }
+  scene.scene.floor.pit_depth = absl::GetFlag(FLAGS_pit_depth);
+  scene.scanner.mixed_pixel_fraction = absl::GetFlag(FLAGS_mixed_pixels);
+  scene.scanner.outlier_fraction = absl::GetFlag(FLAGS_outliers);
+  scene.scanner.max_tilt_deg = absl::GetFlag(FLAGS_tilt_deg);
+  scene.scanner.range_noise = absl::GetFlag(FLAGS_range_noise_mm) * 1e-3;
+  scene.scanner.range_noise_per_m = absl::GetFlag(FLAGS_range_noise_ppm) * 1e-6;
+  scene.max_registration_shift = absl::GetFlag(FLAGS_registration_mm) * 1e-3;
+  scene.max_registration_turn_deg = absl::GetFlag(FLAGS_registration_deg);
+  scene.stations.mezzanine_count = absl::GetFlag(FLAGS_mezzanine_stations);
+  for (const std::string& step : absl::GetFlag(FLAGS_station_steps_mrad)) {
+    double value = 0;
+    if (!absl::SimpleAtod(step, &value) || value <= 0) {
+      return absl::InvalidArgumentError(absl::StrCat("--station_steps_mrad: bad step ", step));
+    }
+    scene.station_steps_mrad.push_back(value);
+  }
+  return absl::OkStatus();
+}
+
 int Main(int argc, char** argv) {
   ParseFlags(argc, argv,
              "Compares the ground segmentation with PCL's progressive morphological filter on a "
@@ -503,6 +553,10 @@ int Main(int argc, char** argv) {
 
   simulate::SurveyOptions scene = QualityScene(length, width, absl::GetFlag(FLAGS_step_mrad));
   scene.stations.spacing = absl::GetFlag(FLAGS_spacing);
+  if (absl::Status s = ApplyRobustnessFlags(scene); !s.ok()) {
+    std::fprintf(stderr, "%s\n", s.ToString().c_str());
+    return 2;
+  }
   scene.seed = absl::GetFlag(FLAGS_seed);
   scene.threads = absl::GetFlag(FLAGS_threads);
   std::printf("pmf_compare: hall %g x %g m, %g m station grid, %g mrad, seed %llu\n", length, width,
