@@ -477,6 +477,13 @@ void PrintTable(const std::vector<Row>& rows) {
         Figure(r.all, true, &Confusion::recall).c_str(),
         Figure(r.all, true, &Confusion::f1).c_str(), r.note.empty() ? "" : "  ", r.note.c_str());
   }
+  // One line a method for scripts (bench/ground/matrix.sh): method, P, R, F1, seconds.
+  for (const Row& r : rows) {
+    std::printf("summary: %s|%s|%s|%s|%s|%s\n", r.method.c_str(), r.resolution.c_str(),
+                Figure(r.all, false, &Confusion::precision).c_str(),
+                Figure(r.all, false, &Confusion::recall).c_str(),
+                Figure(r.all, false, &Confusion::f1).c_str(), r.seconds.c_str());
+  }
   std::fflush(stdout);
 }
 

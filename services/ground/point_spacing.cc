@@ -74,7 +74,7 @@ absl::StatusOr<DerivedLengths> DeriveLengths(const SurveyReader& survey,
   }
   const double radius = std::clamp(rule.ring_factor * widest, rule.min_radius, rule.max_radius);
   out.grow_radius = radius;
-  out.normal_radius = radius;
+  out.normal_radius = std::min(radius, rule.max_normal_radius);
   out.voxel_size =
       std::clamp(RoundTo(radius / rule.radius_per_voxel, 0.0005), rule.min_voxel, rule.max_voxel);
   out.grid_resolution =

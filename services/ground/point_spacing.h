@@ -36,6 +36,10 @@ struct SpacingRule {
   double ring_factor = 2.5;
   double min_radius = 0.05;
   double max_radius = 1.0;
+  // The normal radius stops here: a fit over a metre mixes a pallet's top with the floor around
+  // it and calls it a slope; points with too few neighbours are left to the grow (thesis). On the
+  // simulator at 15 mrad: F1 0.910 at 1 m, 0.977 at 0.3 m, 0.990 at 0.15 m, 0.991 at 0.1 m.
+  double max_normal_radius = 0.1;
   // Voxel = radius / radius_per_voxel within [5 mm, 2.5 cm]: a neighbourhood holds about the
   // same number of voxels whatever the scan's step, so a sparse survey costs no more per point.
   double radius_per_voxel = 10;

@@ -120,7 +120,7 @@ TEST_F(GroundJobTest, WritesEveryDeliverable) {
     widest = std::max(widest, scan.ring_spacing_m());
   }
   EXPECT_NEAR(lengths.grow_radius(), std::clamp(2.5 * widest, 0.05, 1.0), 1e-9);
-  EXPECT_EQ(lengths.normal_radius(), lengths.grow_radius());
+  EXPECT_EQ(lengths.normal_radius(), std::min(lengths.grow_radius(), 0.1));
   EXPECT_NEAR(lengths.voxel_size(), lengths.grow_radius() / 10, 0.0005);
 
   // The report on disk is the report returned.
