@@ -23,3 +23,7 @@ target_link_libraries(ground_memory_test PRIVATE GTest::gtest_main)
 target_compile_definitions(ground_memory_test PRIVATE SCANFORGE_CLI_BIN="$<TARGET_FILE:scanforge>")
 add_dependencies(ground_memory_test scanforge)
 gtest_discover_tests(ground_memory_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+add_executable(ground_matrix_test ground_matrix_test.cc)
+target_link_libraries(ground_matrix_test PRIVATE scanforge_ground_quality GTest::gtest_main)
+gtest_discover_tests(ground_matrix_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
