@@ -71,7 +71,7 @@ ingest_job=$("$cli" submit "${client[@]}" --kind=ingest --params="{\"blob_ids\":
 survey_id=$(sed -n 's/.*"survey_id": "\([^"]*\)".*/\1/p' "$data/deliverables/$ingest_job/ingest.json")
 echo "survey $survey_id"
 
-echo "== segmenting its floor (job kind ground, thesis defaults, DIN 18202 row 3 flatness)"
+echo "== segmenting its floor (job kind ground, defaults: lengths from the point spacing, ramps as floor; DIN 18202 row 3 flatness)"
 job_id=$("$cli" submit "${client[@]}" --kind=ground \
   --params="{\"survey_id\": \"$survey_id\", \"flatness_preset\": \"din18202-row3\"}")
 "$cli" watch "${client[@]}" "$job_id"

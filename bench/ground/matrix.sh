@@ -9,7 +9,7 @@ set -uo pipefail
 build="${1:?usage: matrix.sh BUILD_DIR [ROWS]}"
 filter="${2:-all}"
 bin="$build/bench/ground/pmf_compare"
-PMF_CELLS="${PMF_CELLS:-0.05 0.1 0.25}"
+PMF_CELLS="${PMF_CELLS:-0.1 0.25 0.5 1}"
 
 rows=(
   "1.2mrad       --step_mrad=1.2"
@@ -25,7 +25,6 @@ rows=(
   "steep_floor   --step_mrad=5 --spacing=6 --steep_floor"
   "ramp15        --step_mrad=5 --spacing=6 --steep_floor --ramp_slope=0.15"
   "pit           --step_mrad=5 --spacing=6 --pit_depth=0.5"
-  "mezzanine     --step_mrad=5 --spacing=7 --hall=30x20 --mezzanine_stations=2"
   "mixed_steps   --step_mrad=5 --spacing=6 --station_steps_mrad=2.5,10"
   "high_bay      --step_mrad=5 --spacing=6 --layout=high_bay --hall=24x16"
   "production    --step_mrad=5 --spacing=6 --layout=production --hall=24x16"
