@@ -2,6 +2,7 @@
 # of them as PNGs: colour scale, layout, legends, scale bar, region boxes.
 add_library(scanforge_raster STATIC
   canvas.cc
+  cell_io.cc
   color_scale.cc
   grid_file.cc
   grid_source.cc

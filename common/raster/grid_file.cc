@@ -10,16 +10,12 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "common/raster/cell_io.h"
 
 namespace scanforge {
 namespace {
 
 static_assert(sizeof(float) == 4, "float32 cells");
-
-absl::Status IoError(const std::string& path, absl::string_view what, int64_t offset) {
-  return absl::UnavailableError(
-      absl::StrCat(path, ": ", what, " at byte offset ", offset, ": ", std::strerror(errno)));
-}
 
 }  // namespace
 
@@ -29,7 +25,7 @@ absl::StatusOr<std::unique_ptr<GridFile>> GridFile::Create(const std::string& pa
     return absl::InvalidArgumentError(absl::StrCat(path, ": negative grid size"));
   }
   const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return IoError(path, "open", 0);
+  if (fd < 0) return CellFileError(path, "open", 0);
   std::unique_ptr<GridFile> file(new GridFile(path, frame, fd));
   // NaN rows, a few MB at a time.
   const int rows_per_write = std::max(1, (4 << 20) / std::max(1, frame.width) / 4);
@@ -46,10 +42,10 @@ absl::StatusOr<std::unique_ptr<GridFile>> GridFile::Create(const std::string& pa
 absl::StatusOr<std::unique_ptr<GridFile>> GridFile::Open(const std::string& path,
                                                          const GridFrame& frame) {
   const int fd = ::open(path.c_str(), O_RDWR | O_CLOEXEC);
-  if (fd < 0) return IoError(path, "open", 0);
+  if (fd < 0) return CellFileError(path, "open", 0);
   std::unique_ptr<GridFile> file(new GridFile(path, frame, fd));
   struct stat st;
-  if (::fstat(fd, &st) != 0) return IoError(path, "stat", 0);
+  if (::fstat(fd, &st) != 0) return CellFileError(path, "stat", 0);
   if (st.st_size != frame.cells() * 4) {
     return absl::DataLossError(absl::StrCat(path, ": ", st.st_size, " bytes, expected ",
                                             frame.cells() * 4, " for ", frame.width, " x ",
@@ -62,50 +58,14 @@ GridFile::~GridFile() { ::close(fd_); }
 
 absl::Status GridFile::Read(int col0, int row0, int cols, int rows, float* out) const {
   std::fill(out, out + static_cast<size_t>(cols) * rows, HeightGrid::kNoData);
-  const int c0 = std::max(col0, 0), c1 = std::min(col0 + cols, frame_.width);
-  if (c0 >= c1) return absl::OkStatus();
-  const size_t bytes = static_cast<size_t>(c1 - c0) * sizeof(float);
-  for (int r = std::max(row0, 0); r < std::min(row0 + rows, frame_.height); ++r) {
-    const int64_t offset = (static_cast<int64_t>(r) * frame_.width + c0) * 4;
-    char* dst = reinterpret_cast<char*>(out + static_cast<size_t>(r - row0) * cols + (c0 - col0));
-    size_t done = 0;
-    while (done < bytes) {
-      const ssize_t n = ::pread(fd_, dst + done, bytes - done, offset + done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        if (n == 0) errno = EIO;
-        return IoError(path_, "read", offset + done);
-      }
-      done += n;
-    }
-  }
-  return absl::OkStatus();
+  return ReadCellWindow(fd_, path_, frame_, sizeof(float), col0, row0, cols, rows,
+                        reinterpret_cast<char*>(out));
 }
 
 absl::Status GridFile::Write(int col0, int row0, int cols, int rows, const float* data,
                              size_t stride) {
-  const int c0 = std::max(col0, 0), c1 = std::min(col0 + cols, frame_.width);
-  if (c0 >= c1) return absl::OkStatus();
-  const int r0 = std::max(row0, 0), r1 = std::min(row0 + rows, frame_.height);
-  const size_t bytes = static_cast<size_t>(c1 - c0) * sizeof(float);
-  for (int r = r0; r < r1;) {
-    // Whole rows are contiguous in the file: one write for a run of them.
-    const bool whole = c0 == 0 && c1 == frame_.width && stride == static_cast<size_t>(cols);
-    const int run = whole ? r1 - r : 1;
-    const int64_t offset = (static_cast<int64_t>(r) * frame_.width + c0) * 4;
-    const char* src =
-        reinterpret_cast<const char*>(data + static_cast<size_t>(r - row0) * stride + (c0 - col0));
-    const size_t total = bytes * run;
-    size_t done = 0;
-    while (done < total) {
-      const ssize_t n = ::pwrite(fd_, src + done, total - done, offset + done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n < 0) return IoError(path_, "write", offset + done);
-      done += n;
-    }
-    r += run;
-  }
-  return absl::OkStatus();
+  return WriteCellWindow(fd_, path_, frame_, sizeof(float), col0, row0, cols, rows,
+                         reinterpret_cast<const char*>(data), stride);
 }
 
 absl::Status GridFile::WriteWindow(const HeightGrid& window, int col0, int row0, int inner_col0,
@@ -121,7 +81,7 @@ absl::Status GridFile::WriteWindow(const HeightGrid& window, int col0, int row0,
 }
 
 absl::Status GridFile::Sync() {
-  if (::fdatasync(fd_) != 0) return IoError(path_, "fdatasync", 0);
+  if (::fdatasync(fd_) != 0) return CellFileError(path_, "fdatasync", 0);
   return absl::OkStatus();
 }
 
