@@ -277,9 +277,13 @@ void JobQueue::RefreshServed() {
       if (!served.contains(kind)) changed.insert(kind);
     }
     served_ = std::move(served);
+    // Jobs that start waiting are told at once. Jobs whose kind became served are not: a worker
+    // leases them next, and that event clears `waiting`; telling every one of a large backlog
+    // now would flood each Watch past its backlog limit the moment workers come up.
     const int64_t now = clock_->NowMs();
     for (const auto& [id, entry] : active_) {
-      if (entry.job.state() == v1::QUEUED && changed.contains(entry.job.kind())) {
+      if (entry.job.state() == v1::QUEUED && changed.contains(entry.job.kind()) &&
+          !served_.contains(entry.job.kind())) {
         hub_.Publish(Shown(entry.job), now);
       }
     }

@@ -171,7 +171,7 @@ TEST_F(JobQueueKindsTest, AHeartbeatAfterARestartKeepsTheKindOfItsJobServed) {
   EXPECT_TRUE(Submit("ground", false).ok());
 }
 
-TEST_F(JobQueueKindsTest, WatchersSeeAJobStartAndStopWaiting) {
+TEST_F(JobQueueKindsTest, WatchersSeeAJobStartWaiting) {
   // The blocker keeps `job` from being leased, so it stays QUEUED while its kind comes and goes.
   absl::StatusOr<v1::SubmitJobResponse> blocker = Submit("blocker", true);
   ASSERT_TRUE(blocker.ok());
@@ -179,11 +179,11 @@ TEST_F(JobQueueKindsTest, WatchersSeeAJobStartAndStopWaiting) {
   ASSERT_TRUE(job.ok());
   std::unique_ptr<JobWatch> watch = queue_->Watch("");
 
+  // A kind becoming served publishes nothing (the lease that follows does; a backlog of
+  // thousands would otherwise flood every watch), but reads show the job no longer waiting.
   EXPECT_FALSE(Announce("w1/0", {"ground"}).has_value());
-  std::vector<v1::Job> events = Drain(*watch);
-  ASSERT_EQ(events.size(), 1u) << "only the job of the kind that changed";
-  EXPECT_EQ(events[0].id(), job->job().id());
-  EXPECT_TRUE(events[0].waiting().empty());
+  EXPECT_TRUE(Drain(*watch).empty());
+  EXPECT_TRUE(queue_->Get(job->job().id())->waiting().empty());
   EXPECT_EQ(queue_->Get(blocker->job().id())->waiting(), "no worker serves blocker");
 
   EXPECT_FALSE(Announce("w1/0", {"ground"}).has_value());
@@ -191,8 +191,8 @@ TEST_F(JobQueueKindsTest, WatchersSeeAJobStartAndStopWaiting) {
 
   clock_.Advance(kLivenessMs + 1);
   ASSERT_TRUE(queue_->ExpireLeases().ok());
-  events = Drain(*watch);
-  ASSERT_EQ(events.size(), 1u);
+  std::vector<v1::Job> events = Drain(*watch);
+  ASSERT_EQ(events.size(), 1u) << "only the job of the kind that changed";
   EXPECT_EQ(events[0].id(), job->job().id());
   EXPECT_EQ(events[0].waiting(), "no worker serves ground");
 }
