@@ -1,8 +1,3 @@
-# Ground segmentation quality against the simulator's labels, shared by the tests and the bench.
-add_library(scanforge_ground_quality STATIC ground_quality.cc)
-target_link_libraries(scanforge_ground_quality PUBLIC scanforge_ground scanforge_simulate
-  scanforge_store scanforge_survey)
-
 # The ground benchmark and the PMF comparison (bench/ground/README.md): plain executables that
 # print figures.
 add_executable(ground_bench ground_bench.cc)

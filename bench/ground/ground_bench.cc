@@ -40,11 +40,11 @@
 #include "absl/strings/str_split.h"
 #include "absl/strings/string_view.h"
 #include "absl/strings/strip.h"
-#include "bench/ground/ground_quality.h"
 #include "common/util/flags.h"
 #include "services/ground/candidate_cache.h"
 #include "services/ground/ground_options.h"
 #include "services/ground/ground_segmentation.h"
+#include "tools/evaluate/ground_quality.h"
 #include "tools/simulate/labels.h"
 #include "tools/simulate/survey.h"
 

@@ -12,12 +12,12 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
-#include "bench/ground/ground_quality.h"
 #include "common/formats/registry.h"
 #include "common/survey/survey_writer.h"
 #include "common/util/file.h"
 #include "gtest/gtest.h"
 #include "tests/testing/test_store.h"
+#include "tools/evaluate/ground_quality.h"
 
 namespace scanforge {
 namespace {

@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <string>
 
-#include "bench/ground/ground_quality.h"
 #include "gtest/gtest.h"
 #include "tests/testing/temp_dir.h"
+#include "tools/evaluate/ground_quality.h"
 
 namespace scanforge {
 namespace {

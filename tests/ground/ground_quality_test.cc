@@ -2,7 +2,7 @@
 // precision, recall and F1 against the simulator's labels, and the height grid against the
 // true floor (issue: precision >= 0.999, recall >= 0.998, F1 >= 0.999 on the labels as they are
 // and on the tolerant ones, grid within 3 mm).
-#include "bench/ground/ground_quality.h"
+#include "tools/evaluate/ground_quality.h"
 
 #include <algorithm>
 #include <array>

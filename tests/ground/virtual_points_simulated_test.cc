@@ -2,12 +2,12 @@
 // each station's virtual point against the simulator's true floor height under the tripod.
 #include <cmath>
 
-#include "bench/ground/ground_quality.h"
 #include "common/survey/survey_reader.h"
 #include "gtest/gtest.h"
 #include "services/ground/virtual_point_filter.h"
 #include "services/ground/virtual_points.h"
 #include "tests/testing/test_store.h"
+#include "tools/evaluate/ground_quality.h"
 
 namespace scanforge {
 namespace {

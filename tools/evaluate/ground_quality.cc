@@ -1,4 +1,4 @@
-#include "bench/ground/ground_quality.h"
+#include "tools/evaluate/ground_quality.h"
 
 #include <algorithm>
 #include <chrono>

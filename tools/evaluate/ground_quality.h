@@ -1,5 +1,5 @@
-#ifndef SCANFORGE_BENCH_GROUND_GROUND_QUALITY_H_
-#define SCANFORGE_BENCH_GROUND_GROUND_QUALITY_H_
+#ifndef SCANFORGE_TOOLS_EVALUATE_GROUND_QUALITY_H_
+#define SCANFORGE_TOOLS_EVALUATE_GROUND_QUALITY_H_
 
 #include <array>
 #include <cstdint>
@@ -119,4 +119,4 @@ simulate::SurveyOptions QualityScene(double length, double width, double step_mr
 
 }  // namespace scanforge
 
-#endif  // SCANFORGE_BENCH_GROUND_GROUND_QUALITY_H_
+#endif  // SCANFORGE_TOOLS_EVALUATE_GROUND_QUALITY_H_
