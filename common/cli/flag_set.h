@@ -15,9 +15,9 @@ namespace scanforge::cli {
 
 // What --help says about a command, besides its flags.
 struct CommandHelp {
-  std::string name;     // as typed: "ground" (shown as "scanforge ground"), or a binary's name
-  std::string summary;  // one line
-  std::string usage;    // what follows the name: "FILE... --out=DIR [flags]"
+  std::string name;          // as typed: "ground" (shown as "scanforge ground"), or a binary's name
+  std::string summary;       // one line
+  std::string usage;         // what follows the name: "FILE... --out=DIR [flags]"
   std::string details = {};  // paragraphs after the usage; may be empty
   std::string example = {};  // one command line; may be empty
 };

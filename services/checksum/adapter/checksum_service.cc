@@ -28,12 +28,12 @@ absl::Status RunChecksum(JobContext& context) {
 }  // namespace
 
 ServiceDefinition ChecksumService() {
-  return {
-      .name = "checksum",
-      .summary = "re-reads stored blobs and verifies their sha256",
-      .kinds = {
-          {.kind = "checksum", .params = v1::ChecksumParams::descriptor(), .run = RunChecksum}},
-      .command = std::nullopt};
+  return {.name = "checksum",
+          .summary = "re-reads stored blobs and verifies their sha256",
+          .kinds = {{.kind = "checksum",
+                     .params = v1::ChecksumParams::descriptor(),
+                     .run = RunChecksum}},
+          .command = std::nullopt};
 }
 
 }  // namespace scanforge

@@ -10,9 +10,9 @@
 
 #include "absl/status/statusor.h"
 #include "common/raster/grid_source.h"
+#include "common/raster/height_grid.h"
 #include "common/raster/map_layout.h"
 #include "services/ground/analysis/deviation_regions.h"
-#include "common/raster/height_grid.h"
 
 namespace scanforge {
 

@@ -6,8 +6,8 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/survey/survey_writer.h"
-#include "common/util/scoped_directory.h"
 #include "common/util/json.h"
+#include "common/util/scoped_directory.h"
 #include "scanforge/v1/ingest.pb.h"
 #include "services/ingest/adapter/ingest_command.h"
 #include "services/ingest/adapter/local_ingest.h"
@@ -85,12 +85,13 @@ absl::Status RunIngest(JobContext& context) {
 }  // namespace
 
 ServiceDefinition IngestService() {
-  return {.name = "ingest",
-          .summary = "point-cloud files (E57, PTX, LAS, PLY, PCD, XYZ) into a tiled survey",
-          .kinds = {{.kind = "ingest", .params = v1::IngestParams::descriptor(), .run = RunIngest}},
-          .command = ServiceCommand{.name = "ingest",
-                                    .summary = "read point-cloud files into a tiled survey (offline)",
-                                    .run = RunIngestCommand}};
+  return {
+      .name = "ingest",
+      .summary = "point-cloud files (E57, PTX, LAS, PLY, PCD, XYZ) into a tiled survey",
+      .kinds = {{.kind = "ingest", .params = v1::IngestParams::descriptor(), .run = RunIngest}},
+      .command = ServiceCommand{.name = "ingest",
+                                .summary = "read point-cloud files into a tiled survey (offline)",
+                                .run = RunIngestCommand}};
 }
 
 }  // namespace scanforge

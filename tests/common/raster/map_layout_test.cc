@@ -6,13 +6,7 @@ namespace scanforge {
 namespace {
 
 GridFrame Frame(int width, int height) {
-  GridFrame frame;
-  frame.origin_x = 2;
-  frame.origin_y = 3;
-  frame.resolution = 0.01;
-  frame.width = width;
-  frame.height = height;
-  return frame;
+  return {.origin_x = 2, .origin_y = 3, .resolution = 0.01, .width = width, .height = height};
 }
 
 TEST(MapLayoutTest, SizesDownsamplingAndCap) {
