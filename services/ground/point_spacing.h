@@ -32,10 +32,12 @@ struct ScanSpacing {
 struct SpacingRule {
   // The grow step and the normal radius are ring_factor × the largest ring spacing (1: reach
   // the next ring at the far edge of every station's cell), never below the thesis's 5 cm and
-  // never above max_radius.
+  // never above max_radius: a longer step reaches past objects' feet more than it connects
+  // floor (simulator, F1 at 10 / 15 mrad: 0.9932 / 0.9911 with 1 m, 0.9934 / 0.9925 with 0.5 m,
+  // 0.9941 / 0.9922 with 0.35 m).
   double ring_factor = 2.5;
   double min_radius = 0.05;
-  double max_radius = 1.0;
+  double max_radius = 0.35;
   // The normal radius stops here: a fit over a metre mixes a pallet's top with the floor around
   // it and calls it a slope; points with too few neighbours are left to the grow (thesis). On the
   // simulator at 15 mrad: F1 0.910 at 1 m, 0.977 at 0.3 m, 0.990 at 0.15 m, 0.991 at 0.1 m.

@@ -119,7 +119,7 @@ TEST_F(GroundJobTest, WritesEveryDeliverable) {
     EXPECT_NEAR(scan.ring_spacing_m(), (rho * rho + h * h) * scan.step_mrad() * 1e-3 / h, 1e-9);
     widest = std::max(widest, scan.ring_spacing_m());
   }
-  EXPECT_NEAR(lengths.grow_radius(), std::clamp(2.5 * widest, 0.05, 1.0), 1e-9);
+  EXPECT_NEAR(lengths.grow_radius(), std::clamp(2.5 * widest, 0.05, 0.35), 1e-9);
   EXPECT_EQ(lengths.normal_radius(), std::min(lengths.grow_radius(), 0.1));
   EXPECT_NEAR(lengths.voxel_size(), lengths.grow_radius() / 10, 0.0005);
 

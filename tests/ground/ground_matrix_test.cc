@@ -53,8 +53,7 @@ TEST_P(GroundMatrixTest, DefaultsHoldTheirScore) {
 INSTANTIATE_TEST_SUITE_P(
     Surveys, GroundMatrixTest,
     ::testing::Values(
-        Cell{"5mrad", 16, 12, 5, 6, 0.993},
-        Cell{"15mrad", 24, 16, 15, 8, 0.985, nullptr, 0, 0.0035},
+        Cell{"5mrad", 16, 12, 5, 6, 0.993}, Cell{"15mrad", 24, 16, 15, 8, 0.987},
         Cell{"registration_tilt", 16, 12, 5, 6, 0.99,
              [](simulate::SurveyOptions& s) {
                s.max_registration_shift = 0.002;
