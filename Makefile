@@ -2,6 +2,10 @@
 BUILD_DIR ?= build
 BUILD_TYPE ?= RelWithDebInfo
 JOBS ?= 2
+# ccache keys on paths relative to the checkout (and not on the build directory), so a fresh
+# clone on the same machine (CI's) reuses what an earlier build compiled.
+export CCACHE_BASEDIR ?= $(CURDIR)
+export CCACHE_NOHASHDIR ?= 1
 
 .PHONY: deps configure build test demo bench fuzz format clean
 
