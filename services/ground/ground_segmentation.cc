@@ -412,7 +412,7 @@ absl::Status GroundSegmentation::FilterNormals(const GroundMonitor& monitor, Gro
   const CandidateCache::Traffic traffic = cache_->traffic();
   // Phase 5's seeds are searched here, on each tile as its keep bits are set, while it is in
   // memory: a pass of their own would read a cache smaller than the survey back once more.
-  SeedFinder seeds(result.selection.inliers, survey_->record().tile_size());
+  SeedFinder seeds(result.selection.inliers, survey_->record().tile_size(), options_.grow_radius);
   const std::vector<GroundTileState*> states = ResidentFirst();
   absl::Status status = ParallelFor(states.size(), options_.threads, [&](size_t t) {
     if (absl::Status s = CheckStop(monitor); !s.ok()) return s;

@@ -125,7 +125,8 @@ size_t WholeCell(const CandidateTile& t, size_t c) {
 
 }  // namespace
 
-SeedFinder::SeedFinder(const std::vector<VirtualPoint>& inliers, double tile_size)
+SeedFinder::SeedFinder(const std::vector<VirtualPoint>& inliers, double tile_size,
+                       double reach_margin)
     : inliers_(inliers),
       radius_(inliers.size()),
       found_(inliers.size()),
@@ -133,7 +134,7 @@ SeedFinder::SeedFinder(const std::vector<VirtualPoint>& inliers, double tile_siz
   for (size_t s = 0; s < inliers.size(); ++s) {
     const VirtualPoint& g = inliers[s];
     const double half_angle = (90.0 + g.band_low_deg) * kDegToRad;
-    const double radius = std::abs(g.point.z() - g.station_z) * std::tan(half_angle);
+    const double radius = std::abs(g.point.z() - g.station_z) * std::tan(half_angle) + reach_margin;
     radius_[s] = radius;
     found_[s].virtual_point = g;
     found_[s].search_radius = radius;
@@ -187,8 +188,9 @@ SeedSearch SeedFinder::Result() && {
   for (size_t s = 0; s < inliers_.size(); ++s) {
     if (std::isinf(best_dz_[s])) {
       search.unseeded.push_back(
-          {inliers_[s], absl::StrCat("no floor candidate within ", absl::SixDigits(radius_[s]),
-                                     " m of the station (other scans do not see its blind spot)")});
+          {inliers_[s],
+           absl::StrCat("no floor candidate within ", absl::SixDigits(radius_[s]),
+                        " m of the station (its blind spot and one grow step past it)")});
       continue;
     }
     std::vector<std::pair<TileCoord, uint32_t>>& band = found_[s].band;

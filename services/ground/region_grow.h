@@ -35,13 +35,17 @@ struct SeedSearch {
 };
 
 // Maps each inlier virtual point to the kept candidate nearest in z within Δ_xy =
-// |g_z - z_station| tan(half-angle of the blind cone) horizontally (3.9), and collects the
+// |g_z - z_station| tan(half-angle of the blind cone) horizontally (3.9) plus `reach_margin`,
+// and collects the
 // band of candidates beside it (GroundSeed::band). Fed tile by tile by a pass that holds the
 // tiles anyway (the normal filter's), so that with a cache smaller than the survey the seeds
 // cost no pass of reads of their own. The result does not depend on the order of the tiles.
 class SeedFinder {
  public:
-  SeedFinder(const std::vector<VirtualPoint>& inliers, double tile_size);
+  // The station's own first floor ring lies right at the blind cone's edge, Δ_xy, and on a
+  // sparse scan other scans' rings may miss the disk inside it: the search reaches one grow step
+  // (`reach_margin`, τ) past the edge, as the grow itself would from a seed on the edge.
+  SeedFinder(const std::vector<VirtualPoint>& inliers, double tile_size, double reach_margin);
 
   // Searches a tile, its `keep` bits final, for the virtual points whose Δ_xy reaches into it.
   // Each tile once; thread-safe.
@@ -51,7 +55,7 @@ class SeedFinder {
 
  private:
   std::vector<VirtualPoint> inliers_;
-  std::vector<double> radius_;                         // Δ_xy of each
+  std::vector<double> radius_;                         // Δ_xy + margin of each
   std::map<TileCoord, std::vector<size_t>> reaching_;  // per tile, the virtual points
   absl::Mutex mu_;
   std::vector<GroundSeed> found_ ABSL_GUARDED_BY(mu_);

@@ -52,8 +52,8 @@ absl::StatusOr<CandidateTile> Parse(absl::string_view bytes) {
 // The seeds of `inliers` over every tile of `tiles`, read from `cache`.
 absl::StatusOr<SeedSearch> FindSeeds(const std::vector<VirtualPoint>& inliers,
                                      const GroundTiles& tiles, CandidateCache& cache,
-                                     double tile_size) {
-  SeedFinder finder(inliers, tile_size);
+                                     double tile_size, double reach_margin = 0) {
+  SeedFinder finder(inliers, tile_size, reach_margin);
   for (const auto& state : tiles.all()) {
     absl::StatusOr<std::shared_ptr<const CandidateTile>> tile = cache.Get(state->coord);
     if (!tile.ok()) return tile.status();
@@ -312,6 +312,17 @@ TEST(RegionGrowTest, GrowsAcrossTileBordersAndStopsAtSteps) {
   EXPECT_TRUE(none->seeds.empty());
   ASSERT_EQ(none->unseeded.size(), 1u);
   EXPECT_NE(none->unseeded[0].reason.find("no floor candidate"), std::string::npos);
+
+  // 1.29 m from the strip, past Δ_xy = 1.7 tan(35°) = 1.19 m: no seed, unless the search reaches
+  // one grow step (15 cm) past the blind cone's edge, as the segmentation's does.
+  const VirtualPoint beside = At(1, 5.0025 - 1.29, 0);
+  absl::StatusOr<SeedSearch> edge = FindSeeds({beside}, tiles, *cache, 10);
+  ASSERT_TRUE(edge.ok());
+  EXPECT_TRUE(edge->seeds.empty());
+  edge = FindSeeds({beside}, tiles, *cache, 10, /*reach_margin=*/0.15);
+  ASSERT_TRUE(edge.ok());
+  ASSERT_EQ(edge->seeds.size(), 1u);
+  EXPECT_NEAR(edge->seeds[0].point.y(), 5.0025, 1e-3);
 }
 
 TEST(CandidateCacheTest, EvictsToDiskAndReadsBack) {
@@ -407,7 +418,7 @@ StripsOutcome SegmentStrips(int64_t capacity) {
   NormalFilterOptions normals;
   normals.max_angle_rad = std::atan(5 * 0.02);
   // As GroundSegmentation does: the seeds are searched tile by tile in the normal pass.
-  SeedFinder finder({At(15, 10, 0)}, 10);
+  SeedFinder finder({At(15, 10, 0)}, 10, /*reach_margin=*/0);
   for (const auto& state : tiles.all()) {
     absl::StatusOr<TileWindow> window = TileWindow::Load(*cache, state->coord);
     EXPECT_TRUE(window.ok()) << window.status();
