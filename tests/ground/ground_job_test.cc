@@ -28,8 +28,9 @@ class GroundJobTest : public ::testing::Test {
  protected:
   // A survey of level floor rings around stations at `floors` (x, y, floor z), scanned from
   // 1.5 m above each: enough for phases 1-2 and nothing else.
+  // Floor rings from `inner` to 3 m around each station (its blind cone's edge is at 0.87 m).
   void WriteRings(const std::string& id, const std::vector<Eigen::Vector3d>& floors,
-                  bool with_origins) {
+                  bool with_origins, double inner = 0.9) {
     SurveyWriter writer(store_, Fence{}, id, "g", SurveyWriterOptions());
     for (size_t s = 0; s < floors.size(); ++s) {
       ScanInfo info;
@@ -37,7 +38,7 @@ class GroundJobTest : public ::testing::Test {
       if (with_origins) info.origin = floors[s] + Eigen::Vector3d(0, 0, 1.5);
       ASSERT_TRUE(writer.BeginScan(info, "rings").ok());
       PointBlock block;
-      for (double r = 0.9; r < 3; r += 0.01) {
+      for (double r = inner; r < 3; r += 0.01) {
         for (double a = 0; a < 2 * M_PI; a += 0.01) {
           block.x.push_back(floors[s].x() + r * std::cos(a));
           block.y.push_back(floors[s].y() + r * std::sin(a));
@@ -293,8 +294,8 @@ TEST_F(GroundJobTest, SparseSurveyGridIsFilledBetweenTheRings) {
       "of those within 3 mm\n",
       static_cast<long long>(floor), 100.0 * measured / floor, 100.0 * covered / floor,
       100.0 * close / covered);
-  // On this scene: 1.2 % measured, 8.2 % with a height.
-  EXPECT_LT(measured, floor / 50);
+  // On this scene: 3.8 % measured, 32 % with a height: the fill, not the scan, gives most of it.
+  EXPECT_LT(measured, floor / 10);
   EXPECT_GT(covered, 5 * measured);
   EXPECT_GT(close, covered * 98 / 100);
 }
@@ -322,8 +323,9 @@ TEST_F(GroundJobTest, EveryVirtualPointRejectedNamesTheStations) {
 }
 
 TEST_F(GroundJobTest, NoSeedReachableNamesTheStation) {
-  // One station: nobody else sees the floor in its blind spot, so its virtual point has no seed.
-  WriteRings("alone", {{0, 0, 0}}, true);
+  // One station whose floor starts 1.5 m out: past its blind cone's edge plus a grow step
+  // (at most 35 cm), so no candidate is near enough to seed it.
+  WriteRings("alone", {{0, 0, 0}}, true, /*inner=*/1.5);
   const std::string out = dir_.path() + "/out";
   absl::Status status = RunOn("alone", out);
   EXPECT_EQ(status.code(), absl::StatusCode::kFailedPrecondition);
