@@ -7,6 +7,7 @@ add_library(scanforge_util STATIC
   util/memory.cc
   util/flags.cc
   util/numbers.cc
+  util/output_staging.cc
   util/scoped_directory.cc
   util/sha256.cc
   util/signals.cc

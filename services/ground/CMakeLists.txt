@@ -4,6 +4,7 @@ add_library(scanforge_ground STATIC
   candidate_cache.cc
   candidate_tile.cc
   cone_volume.cc
+  floor_surface.cc
   ground_options.cc
   ground_segmentation.cc
   normal_filter.cc
