@@ -9,6 +9,7 @@ add_subdirectory(ply)
 add_subdirectory(pcd)
 add_subdirectory(xyz)
 add_subdirectory(ptx)
+add_subdirectory(dxf)
 
 # Every format behind one reader/writer factory, chosen by file name or format name.
 add_library(scanforge_formats STATIC registry.cc)

@@ -31,6 +31,12 @@ absl::StatusOr<v1::ScanRecord> SurveyReader::Scan(uint32_t index) const {
   return scan;
 }
 
+std::vector<TileCoord> SurveyReader::Tiles() const {
+  std::vector<TileCoord> tiles;
+  for (const v1::TileSummary& tile : record_.tiles()) tiles.push_back({tile.tx(), tile.ty()});
+  return tiles;
+}
+
 std::vector<TileCoord> SurveyReader::TilesIn(double min_x, double min_y, double max_x, double max_y,
                                              double halo) const {
   const double size = record_.tile_size();

@@ -25,6 +25,8 @@ class SurveyReader {
   const v1::SurveyRecord& record() const { return record_; }
   absl::StatusOr<v1::ScanRecord> Scan(uint32_t index) const;
 
+  // Every tile of the survey, in key order.
+  std::vector<TileCoord> Tiles() const;
   // The survey's tiles that intersect [min, max] grown by `halo` metres, in key order.
   std::vector<TileCoord> TilesIn(double min_x, double min_y, double max_x, double max_y,
                                  double halo = 0) const;

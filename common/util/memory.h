@@ -1,6 +1,8 @@
 #ifndef SCANFORGE_COMMON_UTIL_MEMORY_H_
 #define SCANFORGE_COMMON_UTIL_MEMORY_H_
 
+#include <cstdint>
+
 namespace scanforge {
 
 // Hands the allocator's free pages back to the system. glibc keeps what a thread freed in that
@@ -10,6 +12,10 @@ namespace scanforge {
 // work that free all they allocated (a tile, a phase); a no-op where the allocator has no such
 // call.
 void ReleaseFreeMemory();
+
+// The process's peak resident memory so far, bytes (getrusage); 0 where unknown. Reports read it
+// after each phase of a job.
+int64_t PeakResidentBytes();
 
 }  // namespace scanforge
 

@@ -1,0 +1,126 @@
+#include "services/floorplan/adapter/floorplan_command.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "common/cli/command_errors.h"
+#include "common/cli/flag_set.h"
+#include "common/cli/local_store_session.h"
+#include "common/cli/params_flags.h"
+#include "common/cli/standard_flags.h"
+#include "common/cli/terminal.h"
+#include "services/floorplan/adapter/floorplan_job.h"
+#include "services/ingest/adapter/local_ingest.h"
+
+namespace scanforge {
+namespace {
+
+constexpr char kCommand[] = "floorplan";
+
+void PrintReport(const std::string& out, const v1::FloorplanReport& report) {
+  for (const std::string& warning : report.warnings()) {
+    std::fprintf(stderr, "warning: %s\n", warning.c_str());
+  }
+  for (const v1::FloorplanPhaseReport& phase : report.phases()) {
+    std::fprintf(stderr, "%-20s %8.2f s  peak %8.1f MiB\n", phase.name().c_str(), phase.seconds(),
+                 phase.peak_memory_mib());
+  }
+  for (const v1::FloorplanLayerReport& layer : report.layers()) {
+    std::fprintf(stderr, "%-10s %5d polylines, %8lld vertices (%lld before simplification)\n",
+                 layer.name().c_str(), layer.polylines(), static_cast<long long>(layer.vertices()),
+                 static_cast<long long>(layer.vertices_refined()));
+  }
+  std::printf(
+      "%s: %d x %d x %d voxels (F %llu, E %llu, U %llu), %llu moving points, %.1f s "
+      "(%.2f M points/s)\n",
+      out.c_str(), report.width(), report.length(), report.height(),
+      static_cast<unsigned long long>(report.voxels_full()),
+      static_cast<unsigned long long>(report.voxels_empty()),
+      static_cast<unsigned long long>(report.voxels_unknown()),
+      static_cast<unsigned long long>(report.moving_points()), report.seconds(),
+      report.points_per_second() / 1e6);
+}
+
+}  // namespace
+
+int RunFloorplanCommand(int argc, char** argv) {
+  std::string out;
+  std::string ground_dir;
+  std::string data_dir = cli::kDefaultDataDir;
+  std::vector<std::string> input;
+  v1::FloorplanParams params;
+  v1::IngestParams ingest;
+  cli::FlagSet flags(
+      {.name = "scanforge floorplan",
+       .summary =
+           "draws the floor plan of a survey (thesis ch. 4): one DXF layer per height limit.",
+       .usage = "(FILE... | --survey=ID) --out=DIR [--height_limits=2.5,4.0] [--voxel=0.05] "
+                "[--ground=DIR] [flags]",
+       .details = "Input files are ingested into the data directory first. The floor f_g comes "
+                  "from --ground (a\n`scanforge ground --out` directory) or is computed into "
+                  "DIR/ground. Writes into DIR:\nfloorplan.dxf (layers H<mm> and STRUCTURAL), "
+                  "floorplan.json, floorplan_H<mm>.png,\nstructural.png, moving_points.las, "
+                  "floorplan_report.json.",
+       .example = "scanforge floorplan scans/*.e57 --out=plan --height_limits=0.1,2.5"});
+  flags.Add("out", &out, "Directory for the deliverables (created; all or none are written).");
+  flags.Add("ground", &ground_dir,
+            "A ground job's output directory to take f_g from (default: run the ground job).");
+  cli::AddInputFlag(flags, &input);
+  cli::AddDataDirFlag(flags, &data_dir);
+  flags.Group("Floor plan (scanforge.v1.FloorplanParams)");
+  if (absl::Status s = cli::BindParamsFlags(flags, params); !s.ok()) {
+    return cli::Fail(kCommand, s);
+  }
+  if (absl::Status s = AddIngestFlags(flags, ingest); !s.ok()) return cli::Fail(kCommand, s);
+  const cli::ParsedCommandLine line = flags.Parse(argc, argv);
+  if (line.done()) return line.exit_code();
+  const std::vector<std::string> files = cli::InputFiles(line.args(), input);
+  if (out.empty()) return cli::UsageError(kCommand, "--out is required");
+  if (params.survey_id().empty() == files.empty()) {
+    return cli::UsageError(kCommand, "give input files or --survey, not both");
+  }
+  absl::StatusOr<FloorplanOptions> options = FloorplanOptionsFromParams(params);
+  if (!options.ok()) return cli::UsageError(kCommand, options.status().message());
+
+  absl::StatusOr<cli::LocalStoreSession> session = cli::LocalStoreSession::Open(data_dir);
+  if (!session.ok()) return cli::Fail(kCommand, session.status());
+  std::string survey_id = params.survey_id();
+  if (!files.empty()) {
+    for (const std::string& file : files) ingest.add_paths(file);
+    absl::StatusOr<IngestOutcome> outcome = IngestLocalFiles(*session, ingest);
+    if (!outcome.ok()) return cli::Fail(kCommand, outcome.status());
+    survey_id = outcome->survey.id();
+    std::fprintf(stderr, "survey %s: %llu points\n", survey_id.c_str(),
+                 static_cast<unsigned long long>(outcome->survey.point_count()));
+  }
+  absl::StatusOr<SurveyReader> survey = SurveyReader::Open(session->store.get(), survey_id);
+  if (!survey.ok()) return cli::Fail(kCommand, survey.status());
+
+  const bool tty = cli::IsTty(stderr);
+  std::string last_phase;
+  auto progress = [&](absl::string_view phase, double fraction, const std::string& message) {
+    if (tty) {
+      std::fprintf(stderr, "%s%-20s %s %s", cli::kClearLine, std::string(phase).c_str(),
+                   cli::ProgressBar(fraction, 30).c_str(), message.c_str());
+    } else if (phase != last_phase) {
+      std::fprintf(stderr, "%s\n", std::string(phase).c_str());
+    }
+    last_phase = std::string(phase);
+  };
+  absl::StatusOr<GroundDeliverables> ground =
+      ground_dir.empty()
+          ? ObtainGroundDeliverables(*session->store, *survey,
+                                     (std::filesystem::path(out) / "ground").string(),
+                                     GroundMonitor{.progress = progress, .check_stop = {}})
+          : ReadGroundDeliverables(ground_dir);
+  if (!ground.ok()) return cli::Fail(kCommand, ground.status());
+  absl::StatusOr<v1::FloorplanReport> report = RunFloorplanJob(
+      *survey, *ground, *options, out,
+      FloorplanMonitor{.progress = progress, .check_stop = {}, .moving_points = {}});
+  if (tty) std::fprintf(stderr, "\n");
+  if (!report.ok()) return cli::Fail(kCommand, report.status());
+  PrintReport(out, *report);
+  return 0;
+}
+
+}  // namespace scanforge

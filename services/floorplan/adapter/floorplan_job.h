@@ -1,0 +1,37 @@
+#ifndef SCANFORGE_SERVICES_FLOORPLAN_ADAPTER_FLOORPLAN_JOB_H_
+#define SCANFORGE_SERVICES_FLOORPLAN_ADAPTER_FLOORPLAN_JOB_H_
+
+#include <string>
+
+#include "absl/status/statusor.h"
+#include "common/survey/survey_reader.h"
+#include "scanforge/v1/floorplan.pb.h"
+#include "services/floorplan/floorplan.h"
+#include "services/ground/adapter/ground_deliverables.h"
+
+namespace scanforge {
+
+// The options from the params, every default as documented there; InvalidArgument names the
+// field.
+absl::StatusOr<FloorplanOptions> FloorplanOptionsFromParams(const v1::FloorplanParams& params);
+
+// The deliverables a floor plan job writes, by file name.
+inline constexpr char kFloorplanDxfFile[] = "floorplan.dxf";
+inline constexpr char kFloorplanJsonFile[] = "floorplan.json";
+inline constexpr char kStructuralPngFile[] = "structural.png";
+inline constexpr char kMovingPointsFile[] = "moving_points.las";
+inline constexpr char kFloorplanReportFile[] = "floorplan_report.json";
+// floorplan_<layer>.png, e.g. floorplan_H2500.png
+std::string FloorplanPreviewFile(const std::string& layer);
+
+// Draws the floor plan of `survey` over the floor of `ground` and writes the deliverables into
+// `out_dir`: all of them or, on error, none. The report names the files written, in order.
+absl::StatusOr<v1::FloorplanReport> RunFloorplanJob(const SurveyReader& survey,
+                                                    const GroundDeliverables& ground,
+                                                    const FloorplanOptions& options,
+                                                    const std::string& out_dir,
+                                                    const FloorplanMonitor& monitor);
+
+}  // namespace scanforge
+
+#endif  // SCANFORGE_SERVICES_FLOORPLAN_ADAPTER_FLOORPLAN_JOB_H_

@@ -1,0 +1,388 @@
+#include "services/floorplan/floorplan.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <utility>
+
+#include "absl/container/flat_hash_map.h"
+#include "absl/container/inlined_vector.h"
+#include "absl/strings/str_cat.h"
+#include "absl/synchronization/mutex.h"
+#include "common/util/memory.h"
+#include "common/util/parallel_for.h"
+#include "services/floorplan/column_rasters.h"
+#include "services/floorplan/contour_refinement.h"
+#include "services/floorplan/floor_columns.h"
+#include "services/floorplan/moving_voxels.h"
+#include "services/floorplan/ray_buckets.h"
+#include "services/floorplan/subgrid_voxels.h"
+
+namespace scanforge {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Dynamic voxels of the whole grid: voxel key -> the scans whose points there are moving.
+using DynamicVoxels = absl::flat_hash_map<uint64_t, absl::InlinedVector<uint32_t, 1>>;
+
+class PhaseTimer {
+ public:
+  explicit PhaseTimer(std::vector<FloorplanPhase>& phases) : phases_(phases) {}
+  void End(std::string name) {
+    const Clock::time_point now = Clock::now();
+    phases_.push_back({.name = std::move(name),
+                       .seconds = std::chrono::duration<double>(now - start_).count(),
+                       .peak_resident_bytes = PeakResidentBytes()});
+    start_ = now;
+  }
+
+ private:
+  std::vector<FloorplanPhase>& phases_;
+  Clock::time_point start_ = Clock::now();
+};
+
+absl::Status CheckStop(const FloorplanMonitor& monitor) {
+  return monitor.check_stop ? monitor.check_stop() : absl::OkStatus();
+}
+
+void Progress(const FloorplanMonitor& monitor, absl::string_view phase, double fraction,
+              const std::string& message = "") {
+  if (monitor.progress) monitor.progress(phase, fraction, message);
+}
+
+// The workspace (§4.2.1): the survey's bounds and its scanners, one voxel of margin around.
+absl::StatusOr<VoxelFrame> WorkspaceOf(const SurveyReader& survey,
+                                       const std::vector<Eigen::Vector3d>& origins, double r) {
+  const v1::BoundingBox& b = survey.record().bounds();
+  Eigen::Vector3d lo(b.min().x(), b.min().y(), b.min().z());
+  Eigen::Vector3d hi(b.max().x(), b.max().y(), b.max().z());
+  if (!(hi.array() >= lo.array()).all() || survey.record().point_count() == 0) {
+    return absl::FailedPreconditionError(
+        absl::StrCat("survey ", survey.record().id(), " has no points: nothing to draw a plan of"));
+  }
+  for (const Eigen::Vector3d& o : origins) {
+    lo = lo.cwiseMin(o);
+    hi = hi.cwiseMax(o);
+  }
+  VoxelFrame frame;
+  frame.size = r;
+  frame.min = lo - Eigen::Vector3d::Constant(r);
+  const Eigen::Vector3d extent = (hi - frame.min) / r;
+  frame.nx = static_cast<int>(std::ceil(extent.x())) + 1;
+  frame.ny = static_cast<int>(std::ceil(extent.y())) + 1;
+  frame.nz = static_cast<int>(std::ceil(extent.z())) + 1;
+  if (frame.nz > 65535 || static_cast<double>(frame.nx) * frame.ny > 2e9) {
+    const Eigen::Vector3d size = hi - lo;
+    return absl::InvalidArgumentError(absl::StrCat(
+        "voxel: ", r, " m cuts the survey's ", size.x(), " x ", size.y(), " x ", size.z(),
+        " m extent into ", frame.nx, " x ", frame.ny, " x ", frame.nz, " voxels: too many"));
+  }
+  return frame;
+}
+
+absl::StatusOr<std::vector<Eigen::Vector3d>> ScanOrigins(const SurveyReader& survey) {
+  std::vector<Eigen::Vector3d> origins;
+  std::vector<std::string> missing;
+  for (uint32_t i = 0; i < survey.record().scan_count(); ++i) {
+    absl::StatusOr<v1::ScanRecord> scan = survey.Scan(i);
+    if (!scan.ok()) return scan.status();
+    if (!scan->has_origin())
+      missing.push_back(scan->name().empty() ? absl::StrCat(i) : scan->name());
+    origins.emplace_back(scan->origin().x(), scan->origin().y(), scan->origin().z());
+  }
+  if (!missing.empty()) {
+    return absl::FailedPreconditionError(
+        absl::StrCat("the ray tracing needs every scan's origin; ", missing.size(),
+                     " scan(s) have none: ", missing.front(), missing.size() > 1 ? ", ..." : ""));
+  }
+  return origins;
+}
+
+// Phase 1, first half: one ray per scan and voxel its points fall in, filed by sub-grid.
+absl::Status CollectRays(const SurveyReader& survey, const VoxelFrame& frame, int threads,
+                         RayBuckets& buckets, uint64_t& points, const FloorplanMonitor& monitor) {
+  const std::vector<TileCoord> tiles = survey.Tiles();
+  std::atomic<uint64_t> read{0};
+  std::atomic<size_t> done{0};
+  absl::Mutex progress_mu;
+  absl::Status status = ParallelFor(tiles.size(), threads, [&](size_t t) -> absl::Status {
+    if (absl::Status s = CheckStop(monitor); !s.ok()) return s;
+    absl::flat_hash_map<uint32_t, std::vector<uint64_t>> keys;
+    absl::Status s = survey.ReadTile(tiles[t], [&](uint32_t scan, const PointBlock& block) {
+      std::vector<uint64_t>& out = keys[scan];
+      for (size_t p = 0; p < block.size(); ++p) {
+        const int i = frame.IndexX(block.x[p]), j = frame.IndexY(block.y[p]),
+                  k = frame.IndexZ(block.z[p]);
+        if (frame.Contains(i, j, k)) out.push_back(frame.Key(i, j, k));
+      }
+      read += block.size();
+      return absl::OkStatus();
+    });
+    if (!s.ok()) return s;
+    for (auto& [scan, scan_keys] : keys) {
+      std::sort(scan_keys.begin(), scan_keys.end());
+      scan_keys.erase(std::unique(scan_keys.begin(), scan_keys.end()), scan_keys.end());
+      for (uint64_t key : scan_keys) {
+        const uint64_t i = key % frame.nx, j = key / frame.nx % frame.ny,
+                       k = key / frame.nx / frame.ny;
+        const float r = static_cast<float>(frame.size);
+        if (absl::Status a = buckets.Add({(i + 0.5f) * r, (j + 0.5f) * r, (k + 0.5f) * r, scan});
+            !a.ok()) {
+          return a;
+        }
+      }
+    }
+    absl::MutexLock lock(&progress_mu);
+    Progress(monitor, "rays", static_cast<double>(++done) / tiles.size(),
+             absl::StrCat(read.load(), " points"));
+    return absl::OkStatus();
+  });
+  if (!status.ok()) return status;
+  points = read.load();
+  return buckets.Flush();
+}
+
+// Phase 1, second half, for one sub-grid: the voxels' states, the moving objects in it, and its
+// columns added to the rasters.
+absl::Status TraceSubgrid(int index, const RayBuckets& buckets, const HeightGrid& floor,
+                          const FloorplanOptions& options, ColumnRasters& rasters,
+                          DynamicVoxels& dynamic) {
+  const SubgridLayout& layout = buckets.layout();
+  const VoxelFrame& frame = layout.frame;
+  absl::StatusOr<std::vector<TracedRay>> rays = buckets.Read(index);
+  if (!rays.ok()) return rays.status();
+  SubgridVoxels voxels(frame, layout.col0(index), layout.row0(index), layout.cols(index),
+                       layout.rows(index));
+  SubgridMotion motion;
+  for (const TracedRay& ray : *rays) {
+    const int i = static_cast<int>(ray.x / frame.size), j = static_cast<int>(ray.y / frame.size),
+              k = static_cast<int>(ray.z / frame.size);
+    if (!voxels.InSubgrid(i, j, k)) continue;
+    const uint32_t local = voxels.Local(i - voxels.col0(), j - voxels.row0(), k);
+    voxels.SetFull(local);
+    if (options.remove_moving) motion.AddPoint(local, ray.scan);
+  }
+  const size_t chunk = 1 << 14;
+  const size_t chunks = (rays->size() + chunk - 1) / chunk;
+  absl::Mutex mu;
+  const float guard = static_cast<float>(options.moving_guard_voxels);
+  absl::Status traced = ParallelFor(chunks, options.threads, [&](size_t c) {
+    std::vector<VoxelScan> passes;
+    const size_t end = std::min(rays->size(), (c + 1) * chunk);
+    for (size_t r = c * chunk; r < end; ++r) {
+      const TracedRay& ray = (*rays)[r];
+      voxels.Trace(buckets.origins()[ray.scan], {ray.x, ray.y, ray.z}, guard, [&](uint32_t local) {
+        if (options.remove_moving) passes.emplace_back(local, ray.scan);
+      });
+    }
+    absl::MutexLock lock(&mu);
+    motion.AddPasses(std::move(passes));
+    return absl::OkStatus();
+  });
+  if (!traced.ok()) return traced;
+  if (options.remove_moving) {
+    const uint32_t levels = static_cast<uint32_t>(voxels.levels());
+    const uint32_t cols = static_cast<uint32_t>(voxels.cols());
+    auto column_of = [&](uint32_t local, int* i, int* j, int* k) {
+      *k = static_cast<int>(local % levels);
+      *i = voxels.col0() + static_cast<int>(local / levels % cols);
+      *j = voxels.row0() + static_cast<int>(local / levels / cols);
+    };
+    const std::vector<VoxelScan> moving = motion.Dynamic(voxels, [&](uint32_t local) {
+      int i, j, k;
+      column_of(local, &i, &j, &k);
+      return std::abs(frame.CenterZ(k) - floor.at(i, j)) < frame.size;
+    });
+    for (size_t m = 0; m < moving.size();) {
+      const uint32_t local = moving[m].first;
+      int i, j, k;
+      column_of(local, &i, &j, &k);
+      absl::InlinedVector<uint32_t, 1>& scans = dynamic[frame.Key(i, j, k)];
+      for (; m < moving.size() && moving[m].first == local; ++m) scans.push_back(moving[m].second);
+      // Only moving points in it: the voxel is what the other scans saw, empty.
+      if (scans.size() == motion.ScansIn(local)->size()) voxels.ClearFull(local);
+    }
+  }
+  rasters.Add(voxels, floor);
+  return absl::OkStatus();
+}
+
+struct LayerPoints {
+  const BinaryImage* band;
+  double height_limit;  // above f_g; infinite for the structural layer
+  ProjectedPoints points;
+};
+
+// Phase 4's pass over the points: A^⊥ near each layer's contours, and the moving points.
+absl::Status CollectProjectedPoints(const SurveyReader& survey, const VoxelFrame& frame,
+                                    const HeightGrid& floor, const DynamicVoxels& dynamic,
+                                    int threads, std::vector<LayerPoints>& layers, FloorPlan& plan,
+                                    const FloorplanMonitor& monitor) {
+  const std::vector<TileCoord> tiles = survey.Tiles();
+  plan.moving_points_per_scan.assign(survey.record().scan_count(), 0);
+  absl::Mutex mu;
+  size_t done = 0;
+  return ParallelFor(tiles.size(), threads, [&](size_t t) -> absl::Status {
+    if (absl::Status s = CheckStop(monitor); !s.ok()) return s;
+    std::vector<std::vector<Eigen::Vector2d>> found(layers.size());
+    absl::Status s = survey.ReadTile(tiles[t], [&](uint32_t scan, const PointBlock& block) {
+      PointBlock moving;
+      for (size_t p = 0; p < block.size(); ++p) {
+        const double x = block.x[p], y = block.y[p], z = block.z[p];
+        const int i = frame.IndexX(x), j = frame.IndexY(y), k = frame.IndexZ(z);
+        if (!frame.Contains(i, j, k)) continue;
+        if (!dynamic.empty()) {
+          auto it = dynamic.find(frame.Key(i, j, k));
+          if (it != dynamic.end() &&
+              std::find(it->second.begin(), it->second.end(), scan) != it->second.end()) {
+            moving.x.push_back(x);
+            moving.y.push_back(y);
+            moving.z.push_back(z);
+            continue;
+          }
+        }
+        const double above = z - floor.at(i, j);
+        if (above < frame.size) continue;
+        const size_t cell = static_cast<size_t>(j) * frame.nx + i;
+        for (size_t l = 0; l < layers.size(); ++l) {
+          if (above <= layers[l].height_limit && layers[l].band->pixels[cell]) {
+            found[l].emplace_back(x, y);
+          }
+        }
+      }
+      absl::MutexLock lock(&mu);
+      plan.moving_points_per_scan[scan] += moving.size();
+      plan.moving_points += moving.size();
+      if (moving.size() > 0 && monitor.moving_points) return monitor.moving_points(scan, moving);
+      return absl::OkStatus();
+    });
+    if (!s.ok()) return s;
+    absl::MutexLock lock(&mu);
+    for (size_t l = 0; l < layers.size(); ++l) {
+      for (const Eigen::Vector2d& p : found[l]) layers[l].points.Add(p.x(), p.y());
+    }
+    Progress(monitor, "refinement", static_cast<double>(++done) / tiles.size() / 2);
+    return absl::OkStatus();
+  });
+}
+
+void RefineLayer(const std::vector<Polyline>& contours, const LayerPoints& points,
+                 const FloorplanOptions& options, FloorplanLayer& layer) {
+  const double radius = options.snap_factor * options.voxel_size;
+  layer.projected_points = points.points.size();
+  for (const Polyline& contour : contours) {
+    Polyline refined = RefineContour(contour, points.points, options.refine_step_m, radius);
+    layer.vertices_refined += static_cast<int64_t>(refined.points.size());
+    Polyline simple = SimplifyPolyline(refined, options.simplify_tolerance_m);
+    layer.vertices += static_cast<int64_t>(simple.points.size());
+    if (simple.points.size() >= 3) layer.polylines.push_back(std::move(simple));
+  }
+}
+
+}  // namespace
+
+std::string LayerName(double height_limit) {
+  return absl::StrCat("H", std::llround(height_limit * 1000));
+}
+
+absl::StatusOr<FloorPlan> GenerateFloorPlan(const SurveyReader& survey, const FloorSurface& floor,
+                                            const FloorplanOptions& options,
+                                            const std::string& scratch_dir,
+                                            const FloorplanMonitor& monitor) {
+  if (absl::Status s = ValidateFloorplanOptions(options); !s.ok()) return s;
+  absl::StatusOr<std::vector<Eigen::Vector3d>> origins = ScanOrigins(survey);
+  if (!origins.ok()) return origins.status();
+  absl::StatusOr<VoxelFrame> frame = WorkspaceOf(survey, *origins, options.voxel_size);
+  if (!frame.ok()) return frame.status();
+  FloorPlan plan;
+  plan.frame = *frame;
+  PhaseTimer timer(plan.phases);
+
+  // Phase 1 (§4.2.1): the tri-state voxel grid, sub-grid by sub-grid, and the moving objects.
+  absl::StatusOr<HeightGrid> floor_columns = FloorColumns(floor, *frame);
+  if (!floor_columns.ok()) return floor_columns.status();
+  std::error_code error;
+  std::filesystem::create_directories(scratch_dir, error);
+  if (error) return absl::UnavailableError(absl::StrCat(scratch_dir, ": ", error.message()));
+  std::vector<Eigen::Vector3f> relative;
+  for (const Eigen::Vector3d& o : *origins) relative.push_back((o - frame->min).cast<float>());
+  RayBuckets buckets({.frame = *frame, .side = options.subgrid_voxels}, std::move(relative),
+                     scratch_dir);
+  if (absl::Status s = CollectRays(survey, *frame, options.threads, buckets, plan.points, monitor);
+      !s.ok()) {
+    return s;
+  }
+  plan.rays = buckets.rays();
+  plan.ray_records = buckets.records();
+  timer.End("rays");
+  ColumnRasters rasters(*frame, options.height_limits);
+  DynamicVoxels dynamic;
+  const int subgrids = buckets.layout().count();
+  for (int index = 0; index < subgrids; ++index) {
+    if (absl::Status s = CheckStop(monitor); !s.ok()) return s;
+    if (absl::Status s = TraceSubgrid(index, buckets, *floor_columns, options, rasters, dynamic);
+        !s.ok()) {
+      return s;
+    }
+    Progress(monitor, "ray_tracing", static_cast<double>(index + 1) / subgrids,
+             absl::StrCat("sub-grid ", index + 1, " of ", subgrids));
+  }
+  plan.voxels_full = rasters.voxels_full;
+  plan.voxels_empty = rasters.voxels_empty;
+  plan.voxels_unknown = rasters.voxels_unknown;
+  ReleaseFreeMemory();
+  timer.End("ray_tracing");
+
+  // Phase 2 (§4.2.2) and phase 3 (§4.2.3).
+  Progress(monitor, "structural_elements", 0);
+  plan.structural = StructuralElements(rasters, options);
+  timer.End("structural_elements");
+  Progress(monitor, "plan_images", 0);
+  for (size_t l = 0; l < options.height_limits.size(); ++l) {
+    FloorplanLayer layer;
+    layer.height_limit = options.height_limits[l];
+    layer.name = LayerName(layer.height_limit);
+    layer.image = PlanImage(rasters, l, plan.structural, options);
+    plan.layers.push_back(std::move(layer));
+  }
+  timer.End("plan_images");
+
+  // Phase 4 (§4.2.4): contours, refined on the measured points near them, simplified.
+  const GridFrame columns = frame->Columns();
+  const int band_px = static_cast<int>(std::ceil(options.snap_factor)) + 1;
+  const double cell = std::max(options.snap_factor * options.voxel_size, options.voxel_size);
+  std::vector<std::vector<Polyline>> contours;
+  std::vector<BinaryImage> bands;
+  bands.reserve(plan.layers.size() + 1);
+  for (const FloorplanLayer& layer : plan.layers) {
+    contours.push_back(TraceContours(layer.image, columns));
+    bands.push_back(BorderBand(layer.image, band_px));
+  }
+  contours.push_back(TraceContours(plan.structural, columns));
+  bands.push_back(BorderBand(plan.structural, band_px));
+  std::vector<LayerPoints> points;
+  for (size_t l = 0; l < plan.layers.size(); ++l) {
+    points.push_back({&bands[l], plan.layers[l].height_limit, ProjectedPoints(cell, 0.001)});
+  }
+  points.push_back(
+      {&bands.back(), std::numeric_limits<double>::infinity(), ProjectedPoints(cell, 0.001)});
+  if (absl::Status s = CollectProjectedPoints(survey, *frame, *floor_columns, dynamic,
+                                              options.threads, points, plan, monitor);
+      !s.ok()) {
+    return s;
+  }
+  for (size_t l = 0; l < plan.layers.size(); ++l) {
+    RefineLayer(contours[l], points[l], options, plan.layers[l]);
+  }
+  plan.structural_layer.name = "STRUCTURAL";
+  plan.structural_layer.height_limit = frame->nz * frame->size;
+  plan.structural_layer.image = plan.structural;
+  RefineLayer(contours.back(), points.back(), options, plan.structural_layer);
+  Progress(monitor, "refinement", 1);
+  timer.End("refinement");
+  return plan;
+}
+
+}  // namespace scanforge

@@ -1,0 +1,44 @@
+#ifndef SCANFORGE_SERVICES_FLOORPLAN_FLOORPLAN_OPTIONS_H_
+#define SCANFORGE_SERVICES_FLOORPLAN_FLOORPLAN_OPTIONS_H_
+
+#include <vector>
+
+#include "absl/status/status.h"
+
+namespace scanforge {
+
+// What a cell whose voxel column is neither full nor empty enough becomes in the plan image P:
+// the thesis's method (the structural elements S, eq. 4.2) or one of its two simplified variants.
+enum class UnknownSpace { kStructural, kEmpty, kOccupied };
+
+// Every parameter of the floor plan (thesis §4.2), defaults as in its experiments (§4.3).
+struct FloorplanOptions {
+  double voxel_size = 0.05;  // r_v, metres: voxel grid and plan image pixel
+  // Δ_h per plan, metres above the local floor f_g: one layer H<mm> each (4.1).
+  std::vector<double> height_limits = {2.5};
+  double structural_fraction = 0.9;  // b_th = structural_fraction · H (§4.2.2)
+  double closing_m = 0.20;           // κ: gaps narrower than this are closed
+  double region_fill_m2 = 100;       // r_th: empty regions smaller than this are filled
+  double empty_fraction = 0.5;       // e_th (4.2)
+  UnknownSpace unknown = UnknownSpace::kStructural;
+  double refine_step_m = 0.005;  // the polylines are up-sampled to this before (4.3)
+  // A vertex moves to its nearest projected point within snap_factor · r_v (4.3: 3√2/2).
+  double snap_factor = 2.1213203435596424;
+  double simplify_tolerance_m = 0.005;  // no simplified polyline leaves the refined one by more
+
+  // Moving objects ([72], assumed removed by the thesis): a point is dynamic when a ray of
+  // another scan passed through its voxel at least moving_guard_voxels voxels before its own end
+  // and that scan measured nothing in the voxel or its 26 neighbours.
+  bool remove_moving = true;
+  double moving_guard_voxels = 2.0;
+
+  int subgrid_voxels = 512;  // sub-grid side in voxels: the ray tracing's unit of memory
+  int threads = 2;
+};
+
+// InvalidArgument naming the field that is out of range.
+absl::Status ValidateFloorplanOptions(const FloorplanOptions& options);
+
+}  // namespace scanforge
+
+#endif  // SCANFORGE_SERVICES_FLOORPLAN_FLOORPLAN_OPTIONS_H_

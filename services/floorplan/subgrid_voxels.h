@@ -1,0 +1,122 @@
+#ifndef SCANFORGE_SERVICES_FLOORPLAN_SUBGRID_VOXELS_H_
+#define SCANFORGE_SERVICES_FLOORPLAN_SUBGRID_VOXELS_H_
+
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+#include "Eigen/Core"
+#include "services/floorplan/voxel_frame.h"
+
+namespace scanforge {
+
+// One sub-grid of the tri-state voxel grid (thesis §4.2.1), two bits a voxel: `full` (a point
+// lies in it) and `traversed` (a ray passed through it). The state is F if full, else E if
+// traversed, else U; bits are only ever set, so the priority F ≫ E ≫ U holds whatever order rays
+// are traced in, and rays may be traced from several threads at once.
+class SubgridVoxels {
+ public:
+  SubgridVoxels(const VoxelFrame& frame, int col0, int row0, int cols, int rows);
+
+  int col0() const { return col0_; }
+  int row0() const { return row0_; }
+  int cols() const { return cols_; }
+  int rows() const { return rows_; }
+  int levels() const { return levels_; }
+  // A voxel's index inside the sub-grid; (li, lj) are the column's offsets from (col0, row0).
+  uint32_t Local(int li, int lj, int k) const {
+    return (static_cast<uint32_t>(lj) * cols_ + li) * static_cast<uint32_t>(levels_) + k;
+  }
+  bool InSubgrid(int i, int j, int k) const {
+    return i >= col0_ && j >= row0_ && k >= 0 && i < col0_ + cols_ && j < row0_ + rows_ &&
+           k < levels_;
+  }
+
+  void SetFull(uint32_t local) { Set(full_, local); }
+  void ClearFull(uint32_t local) { full_[Word(local)] &= ~Bit(local); }  // single-threaded
+  bool full(uint32_t local) const { return Get(full_, local); }
+  bool traversed(uint32_t local) const { return Get(traversed_, local); }
+
+  // Marks every voxel of the segment from `origin` to `end` (metres from the frame's minimum
+  // corner) that lies in this sub-grid as traversed, except the one `end` lies in (a full voxel
+  // too: it is E should its points turn out to be moving objects). For each full voxel it passes
+  // at least `guard` voxels before its end, calls passed(local).
+  template <typename Passed>
+  void Trace(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, float guard,
+             Passed&& passed);
+
+ private:
+  static uint64_t Bit(uint32_t local) { return uint64_t{1} << (local & 63); }
+  static size_t Word(uint32_t local) { return local >> 6; }
+  static void Set(std::vector<uint64_t>& plane, uint32_t local) {
+    std::atomic_ref<uint64_t> word(plane[Word(local)]);
+    if ((word.load(std::memory_order_relaxed) & Bit(local)) == 0) {
+      word.fetch_or(Bit(local), std::memory_order_relaxed);
+    }
+  }
+  static bool Get(const std::vector<uint64_t>& plane, uint32_t local) {
+    return (std::atomic_ref<const uint64_t>(plane[Word(local)]).load(std::memory_order_relaxed) &
+            Bit(local)) != 0;
+  }
+
+  double size_;
+  int col0_, row0_, cols_, rows_, levels_;
+  std::vector<uint64_t> full_;
+  std::vector<uint64_t> traversed_;
+};
+
+template <typename Passed>
+void SubgridVoxels::Trace(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, float guard,
+                          Passed&& passed) {
+  // In voxel units of this sub-grid.
+  const Eigen::Vector3d o(origin.x() / size_ - col0_, origin.y() / size_ - row0_,
+                          origin.z() / size_);
+  const Eigen::Vector3d e(end.x() / size_ - col0_, end.y() / size_ - row0_, end.z() / size_);
+  const Eigen::Vector3d d = e - o;
+  const double length = d.norm();
+  if (length <= 0) return;
+  const Eigen::Vector3d box(cols_, rows_, levels_);
+  double t0 = 0, t1 = 1;
+  for (int a = 0; a < 3; ++a) {
+    if (std::abs(d[a]) < 1e-12) {
+      if (o[a] < 0 || o[a] > box[a]) return;
+      continue;
+    }
+    double lo = -o[a] / d[a], hi = (box[a] - o[a]) / d[a];
+    if (lo > hi) std::swap(lo, hi);
+    t0 = std::max(t0, lo);
+    t1 = std::min(t1, hi);
+  }
+  if (t0 >= t1) return;
+  const Eigen::Vector3d start = o + d * t0;
+  int v[3], last[3], step[3];
+  double next[3], delta[3];
+  for (int a = 0; a < 3; ++a) {
+    const int hi = static_cast<int>(box[a]) - 1;
+    v[a] = std::clamp(static_cast<int>(std::floor(start[a])), 0, hi);
+    last[a] = static_cast<int>(std::floor(e[a]));  // the end voxel, maybe outside
+    step[a] = d[a] > 0 ? 1 : -1;
+    if (std::abs(d[a]) < 1e-12) {
+      next[a] = delta[a] = std::numeric_limits<double>::infinity();
+    } else {
+      delta[a] = 1.0 / std::abs(d[a]);
+      next[a] = ((v[a] + (d[a] > 0)) - o[a]) / d[a];
+    }
+  }
+  while (true) {
+    if (v[0] == last[0] && v[1] == last[1] && v[2] == last[2]) return;
+    const uint32_t local = Local(v[0], v[1], v[2]);
+    const int axis = next[0] < next[1] ? (next[0] < next[2] ? 0 : 2) : (next[1] < next[2] ? 1 : 2);
+    const double exit = next[axis];
+    Set(traversed_, local);
+    if (full(local) && (1.0 - std::min(exit, 1.0)) * length >= guard) passed(local);
+    if (exit >= t1) return;
+    v[axis] += step[axis];
+    next[axis] += delta[axis];
+    if (v[axis] < 0 || v[axis] >= static_cast<int>(box[axis])) return;
+  }
+}
+
+}  // namespace scanforge
+
+#endif  // SCANFORGE_SERVICES_FLOORPLAN_SUBGRID_VOXELS_H_
