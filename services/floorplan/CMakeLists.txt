@@ -9,6 +9,7 @@ add_library(scanforge_floorplan STATIC
   moving_voxels.cc
   plan_image.cc
   polyline.cc
+  range_images.cc
   ray_buckets.cc
   subgrid_voxels.cc
 )

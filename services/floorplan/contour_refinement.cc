@@ -5,29 +5,74 @@
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
+#include "absl/container/inlined_vector.h"
+
 namespace scanforge {
 
 std::vector<Polyline> TraceContours(const BinaryImage& image, const GridFrame& frame) {
-  std::vector<Polyline> lines;
-  if (image.width == 0 || image.height == 0) return lines;
-  // A free border around the image, so that occupied pixels on its edge get a contour there.
-  cv::Mat padded(image.height + 2, image.width + 2, CV_8U, cv::Scalar(0));
-  cv::Mat(image.height, image.width, CV_8U, const_cast<uint8_t*>(image.pixels.data()))
-      .copyTo(padded(cv::Rect(1, 1, image.width, image.height)));
-  std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(padded, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
-  for (const std::vector<cv::Point>& contour : contours) {
-    // The edge of the surveyed extent is not a contour of anything in it.
-    const bool on_edge = std::any_of(contour.begin(), contour.end(), [&](const cv::Point& p) {
-      return p.x == 1 || p.y == 1 || p.x == image.width || p.y == image.height;
-    });
-    if (on_edge) continue;
-    Polyline line;
-    line.points.reserve(contour.size());
-    for (const cv::Point& p : contour) {
-      line.points.emplace_back(frame.CenterX(p.x - 1), frame.CenterY(p.y - 1));
+  // The cracks between occupied and free pixels, each directed with the occupied pixel on its
+  // left, keyed by their start corner; corners are (x, y) = pixel corner indices.
+  const int64_t stride = static_cast<int64_t>(image.width) + 1;
+  struct Crack {
+    int64_t end;
+    int direction;  // 0 +x, 1 +y, 2 -x, 3 -y
+    bool used = false;
+  };
+  absl::flat_hash_map<int64_t, absl::InlinedVector<Crack, 1>> cracks;
+  auto occupied = [&](int col, int row) {
+    return col >= 0 && row >= 0 && col < image.width && row < image.height && image.at(col, row);
+  };
+  auto corner = [&](int x, int y) { return static_cast<int64_t>(y) * stride + x; };
+  for (int row = 0; row < image.height; ++row) {
+    for (int col = 0; col < image.width; ++col) {
+      if (!image.at(col, row)) continue;
+      if (!occupied(col, row - 1)) cracks[corner(col, row)].push_back({corner(col + 1, row), 0});
+      if (!occupied(col + 1, row)) {
+        cracks[corner(col + 1, row)].push_back({corner(col + 1, row + 1), 1});
+      }
+      if (!occupied(col, row + 1)) {
+        cracks[corner(col + 1, row + 1)].push_back({corner(col, row + 1), 2});
+      }
+      if (!occupied(col - 1, row)) cracks[corner(col, row + 1)].push_back({corner(col, row), 3});
     }
-    lines.push_back(std::move(line));
+  }
+  std::vector<Polyline> lines;
+  for (auto& [start, outgoing] : cracks) {
+    for (Crack& first : outgoing) {
+      if (first.used) continue;
+      // Follow the loop; where two cracks leave a corner (occupied pixels touching diagonally)
+      // turn left, which keeps such pixels in one region.
+      std::vector<int64_t> turns;
+      bool on_edge = false;
+      int64_t at = start;
+      Crack* crack = &first;
+      int previous = -1;
+      while (crack != nullptr && !crack->used) {
+        crack->used = true;
+        if (crack->direction != previous) turns.push_back(at);
+        const int x = static_cast<int>(at % stride), y = static_cast<int>(at / stride);
+        on_edge |= x == 0 || y == 0 || x == image.width || y == image.height;
+        previous = crack->direction;
+        at = crack->end;
+        Crack* next = nullptr;
+        for (int turn : {1, 0, 3}) {
+          for (Crack& c : cracks[at]) {
+            if (!c.used && c.direction == (previous + turn) % 4) next = &c;
+          }
+          if (next != nullptr) break;
+        }
+        crack = next;
+      }
+      // The edge of the surveyed extent is not a contour of anything in it.
+      if (on_edge || turns.size() < 3) continue;
+      Polyline line;
+      for (int64_t t : turns) {
+        line.points.emplace_back(
+            frame.origin_x + static_cast<double>(t % stride) * frame.resolution,
+            frame.origin_y + static_cast<double>(t / stride) * frame.resolution);
+      }
+      lines.push_back(std::move(line));
+    }
   }
   return lines;
 }

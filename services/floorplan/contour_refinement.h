@@ -14,9 +14,11 @@
 
 namespace scanforge {
 
-// The contours of the occupied regions of `image` (outer borders and holes alike), through the
-// centres of their border pixels, in world coordinates of `frame`; those that touch the image's
-// edge (the outline of the surveyed extent, not of anything in it) are left out.
+// The contours of the occupied regions of `image` (outer borders and holes alike) along the
+// cracks between occupied and free pixels, in world coordinates of `frame`: a vertex at each
+// turn, so a corner of the image is a vertex of its contour (a contour through the border
+// pixels' centres cuts every inner corner by a diagonal). Those that touch the image's edge (the
+// outline of the surveyed extent, not of anything in it) are left out.
 std::vector<Polyline> TraceContours(const BinaryImage& image, const GridFrame& frame);
 
 // The pixels within `radius_px` of a border between occupied and free pixels of `image`: where

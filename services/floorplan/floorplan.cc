@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <numbers>
+#include <optional>
 #include <utility>
 
 #include "absl/container/flat_hash_map.h"
@@ -16,8 +18,10 @@
 #include "services/floorplan/contour_refinement.h"
 #include "services/floorplan/floor_columns.h"
 #include "services/floorplan/moving_voxels.h"
+#include "services/floorplan/range_images.h"
 #include "services/floorplan/ray_buckets.h"
 #include "services/floorplan/subgrid_voxels.h"
+#include "services/ground/point_spacing.h"
 
 namespace scanforge {
 namespace {
@@ -102,34 +106,37 @@ absl::StatusOr<std::vector<Eigen::Vector3d>> ScanOrigins(const SurveyReader& sur
 
 // Phase 1, first half: one ray per scan and voxel its points fall in, filed by sub-grid.
 absl::Status CollectRays(const SurveyReader& survey, const VoxelFrame& frame, int threads,
-                         RayBuckets& buckets, uint64_t& points, const FloorplanMonitor& monitor) {
+                         RayBuckets& buckets, RangeImages* ranges, uint64_t& points,
+                         const FloorplanMonitor& monitor) {
   const std::vector<TileCoord> tiles = survey.Tiles();
   std::atomic<uint64_t> read{0};
   std::atomic<size_t> done{0};
   absl::Mutex progress_mu;
   absl::Status status = ParallelFor(tiles.size(), threads, [&](size_t t) -> absl::Status {
     if (absl::Status s = CheckStop(monitor); !s.ok()) return s;
-    absl::flat_hash_map<uint32_t, std::vector<uint64_t>> keys;
+    // Per scan, each point's voxel and the point: one ray per scan and voxel, to its first point.
+    absl::flat_hash_map<uint32_t, std::vector<std::pair<uint64_t, Eigen::Vector3f>>> keys;
     absl::Status s = survey.ReadTile(tiles[t], [&](uint32_t scan, const PointBlock& block) {
-      std::vector<uint64_t>& out = keys[scan];
+      std::vector<std::pair<uint64_t, Eigen::Vector3f>>& out = keys[scan];
       for (size_t p = 0; p < block.size(); ++p) {
         const int i = frame.IndexX(block.x[p]), j = frame.IndexY(block.y[p]),
                   k = frame.IndexZ(block.z[p]);
-        if (frame.Contains(i, j, k)) out.push_back(frame.Key(i, j, k));
+        if (!frame.Contains(i, j, k)) continue;
+        const Eigen::Vector3d point(block.x[p], block.y[p], block.z[p]);
+        out.emplace_back(frame.Key(i, j, k), (point - frame.min).cast<float>());
+        if (ranges != nullptr) ranges->Add(scan, point);
       }
       read += block.size();
       return absl::OkStatus();
     });
     if (!s.ok()) return s;
-    for (auto& [scan, scan_keys] : keys) {
-      std::sort(scan_keys.begin(), scan_keys.end());
-      scan_keys.erase(std::unique(scan_keys.begin(), scan_keys.end()), scan_keys.end());
-      for (uint64_t key : scan_keys) {
-        const uint64_t i = key % frame.nx, j = key / frame.nx % frame.ny,
-                       k = key / frame.nx / frame.ny;
-        const float r = static_cast<float>(frame.size);
-        if (absl::Status a = buckets.Add({(i + 0.5f) * r, (j + 0.5f) * r, (k + 0.5f) * r, scan});
-            !a.ok()) {
+    for (auto& [scan, scan_points] : keys) {
+      std::stable_sort(scan_points.begin(), scan_points.end(),
+                       [](const auto& a, const auto& b) { return a.first < b.first; });
+      for (size_t p = 0; p < scan_points.size(); ++p) {
+        if (p > 0 && scan_points[p].first == scan_points[p - 1].first) continue;
+        const Eigen::Vector3f& point = scan_points[p].second;
+        if (absl::Status a = buckets.Add({point.x(), point.y(), point.z(), scan}); !a.ok()) {
           return a;
         }
       }
@@ -147,8 +154,8 @@ absl::Status CollectRays(const SurveyReader& survey, const VoxelFrame& frame, in
 // Phase 1, second half, for one sub-grid: the voxels' states, the moving objects in it, and its
 // columns added to the rasters.
 absl::Status TraceSubgrid(int index, const RayBuckets& buckets, const HeightGrid& floor,
-                          const FloorplanOptions& options, ColumnRasters& rasters,
-                          DynamicVoxels& dynamic) {
+                          const RangeImages* ranges, const FloorplanOptions& options,
+                          ColumnRasters& rasters, DynamicVoxels& dynamic) {
   const SubgridLayout& layout = buckets.layout();
   const VoxelFrame& frame = layout.frame;
   absl::StatusOr<std::vector<TracedRay>> rays = buckets.Read(index);
@@ -162,7 +169,7 @@ absl::Status TraceSubgrid(int index, const RayBuckets& buckets, const HeightGrid
     if (!voxels.InSubgrid(i, j, k)) continue;
     const uint32_t local = voxels.Local(i - voxels.col0(), j - voxels.row0(), k);
     voxels.SetFull(local);
-    if (options.remove_moving) motion.AddPoint(local, ray.scan);
+    if (options.remove_moving) motion.AddPoint(local, ray.scan, {ray.x, ray.y, ray.z});
   }
   const size_t chunk = 1 << 14;
   const size_t chunks = (rays->size() + chunk - 1) / chunk;
@@ -190,11 +197,17 @@ absl::Status TraceSubgrid(int index, const RayBuckets& buckets, const HeightGrid
       *i = voxels.col0() + static_cast<int>(local / levels % cols);
       *j = voxels.row0() + static_cast<int>(local / levels / cols);
     };
-    const std::vector<VoxelScan> moving = motion.Dynamic(voxels, [&](uint32_t local) {
-      int i, j, k;
-      column_of(local, &i, &j, &k);
-      return std::abs(frame.CenterZ(k) - floor.at(i, j)) < frame.size;
-    });
+    const std::vector<VoxelScan> moving = motion.Dynamic(
+        voxels,
+        [&](uint32_t local) {
+          int i, j, k;
+          column_of(local, &i, &j, &k);
+          return std::abs(frame.CenterZ(k) - floor.at(i, j)) < frame.size;
+        },
+        [&](const Eigen::Vector3f& point, uint32_t scan) {
+          // A voxel beyond the point: past the object's own depth in that voxel.
+          return ranges->SawThrough(scan, point.cast<double>() + frame.min, frame.size);
+        });
     for (size_t m = 0; m < moving.size();) {
       const uint32_t local = moving[m].first;
       int i, j, k;
@@ -202,11 +215,26 @@ absl::Status TraceSubgrid(int index, const RayBuckets& buckets, const HeightGrid
       absl::InlinedVector<uint32_t, 1>& scans = dynamic[frame.Key(i, j, k)];
       for (; m < moving.size() && moving[m].first == local; ++m) scans.push_back(moving[m].second);
       // Only moving points in it: the voxel is what the other scans saw, empty.
-      if (scans.size() == motion.ScansIn(local)->size()) voxels.ClearFull(local);
+      if (scans.size() == motion.ScansIn(local)) voxels.ClearFull(local);
     }
   }
   rasters.Add(voxels, floor);
   return absl::OkStatus();
+}
+
+// The range images' bin: twice the coarsest scan's step, so that every bin a scan covers holds a
+// return, at least 4 mrad, and coarser still where the survey's scans would not fit in
+// options.range_image_mib.
+double MovingBin(const SurveyReader& survey, const FloorplanOptions& options) {
+  double step = 0;
+  for (uint32_t i = 0; i < survey.record().scan_count(); ++i) {
+    absl::StatusOr<v1::ScanRecord> scan = survey.Scan(i);
+    if (scan.ok()) step = std::max(step, ScanAngularStep(*scan));
+  }
+  const double budget = options.range_image_mib * 1024.0 * 1024.0;
+  const double scans = std::max<uint32_t>(1, survey.record().scan_count());
+  const double memory_bin = std::sqrt(scans * 2 * std::numbers::pi * std::numbers::pi * 2 / budget);
+  return std::max({2 * step, 0.004, memory_bin});
 }
 
 struct LayerPoints {
@@ -229,6 +257,7 @@ absl::Status CollectProjectedPoints(const SurveyReader& survey, const VoxelFrame
     std::vector<std::vector<Eigen::Vector2d>> found(layers.size());
     absl::Status s = survey.ReadTile(tiles[t], [&](uint32_t scan, const PointBlock& block) {
       PointBlock moving;
+      moving.Reset(block.fields & kFieldClassification);
       for (size_t p = 0; p < block.size(); ++p) {
         const double x = block.x[p], y = block.y[p], z = block.z[p];
         const int i = frame.IndexX(x), j = frame.IndexY(y), k = frame.IndexZ(z);
@@ -240,6 +269,9 @@ absl::Status CollectProjectedPoints(const SurveyReader& survey, const VoxelFrame
             moving.x.push_back(x);
             moving.y.push_back(y);
             moving.z.push_back(z);
+            if (moving.has(kFieldClassification)) {
+              moving.classification.push_back(block.classification[p]);
+            }
             continue;
           }
         }
@@ -273,7 +305,10 @@ void RefineLayer(const std::vector<Polyline>& contours, const LayerPoints& point
   const double radius = options.snap_factor * options.voxel_size;
   layer.projected_points = points.points.size();
   for (const Polyline& contour : contours) {
-    Polyline refined = RefineContour(contour, points.points, options.refine_step_m, radius);
+    Polyline refined =
+        SharpenCorners(RefineContour(contour, points.points, options.refine_step_m, radius),
+                       options.simplify_tolerance_m, 2 * options.voxel_size, options.voxel_size / 2,
+                       2 * options.voxel_size);
     layer.vertices_refined += static_cast<int64_t>(refined.points.size());
     Polyline simple = SimplifyPolyline(refined, options.simplify_tolerance_m);
     layer.vertices += static_cast<int64_t>(simple.points.size());
@@ -310,7 +345,10 @@ absl::StatusOr<FloorPlan> GenerateFloorPlan(const SurveyReader& survey, const Fl
   for (const Eigen::Vector3d& o : *origins) relative.push_back((o - frame->min).cast<float>());
   RayBuckets buckets({.frame = *frame, .side = options.subgrid_voxels}, std::move(relative),
                      scratch_dir);
-  if (absl::Status s = CollectRays(survey, *frame, options.threads, buckets, plan.points, monitor);
+  std::optional<RangeImages> ranges;
+  if (options.remove_moving) ranges.emplace(*origins, MovingBin(survey, options));
+  if (absl::Status s = CollectRays(survey, *frame, options.threads, buckets,
+                                   ranges ? &*ranges : nullptr, plan.points, monitor);
       !s.ok()) {
     return s;
   }
@@ -322,7 +360,8 @@ absl::StatusOr<FloorPlan> GenerateFloorPlan(const SurveyReader& survey, const Fl
   const int subgrids = buckets.layout().count();
   for (int index = 0; index < subgrids; ++index) {
     if (absl::Status s = CheckStop(monitor); !s.ok()) return s;
-    if (absl::Status s = TraceSubgrid(index, buckets, *floor_columns, options, rasters, dynamic);
+    if (absl::Status s = TraceSubgrid(index, buckets, *floor_columns, ranges ? &*ranges : nullptr,
+                                      options, rasters, dynamic);
         !s.ok()) {
       return s;
     }

@@ -52,8 +52,8 @@ struct FloorplanMonitor {
   std::function<void(absl::string_view phase, double fraction, const std::string& message)>
       progress;                              // may be empty
   std::function<absl::Status()> check_stop;  // may be empty
-  // The moving points of one stored block, in world coordinates (may be empty; called by one
-  // thread at a time).
+  // The moving points of one stored block, in world coordinates, with their classification
+  // where the block has one (may be empty; called by one thread at a time).
   std::function<absl::Status(uint32_t scan, const PointBlock& moving)> moving_points;
 };
 

@@ -31,6 +31,9 @@ struct FloorplanOptions {
   // and that scan measured nothing in the voxel or its 26 neighbours.
   bool remove_moving = true;
   double moving_guard_voxels = 2.0;
+  // Memory for every scan's range image, which confirms each such pass (RangeImages); their bin
+  // grows where the survey's scans would not fit.
+  int range_image_mib = 256;
 
   int subgrid_voxels = 512;  // sub-grid side in voxels: the ray tracing's unit of memory
   int threads = 2;

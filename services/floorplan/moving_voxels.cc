@@ -4,9 +4,12 @@
 
 namespace scanforge {
 
-void SubgridMotion::AddPoint(uint32_t local, uint32_t scan) {
-  absl::InlinedVector<uint32_t, 2>& scans = points_[local];
-  if (std::find(scans.begin(), scans.end(), scan) == scans.end()) scans.push_back(scan);
+void SubgridMotion::AddPoint(uint32_t local, uint32_t scan, const Eigen::Vector3f& point) {
+  absl::InlinedVector<ScanPoint, 2>& points = points_[local];
+  for (const ScanPoint& p : points) {
+    if (p.scan == scan) return;
+  }
+  points.push_back({scan, point});
 }
 
 void SubgridMotion::AddPasses(std::vector<VoxelScan> passes) {
@@ -17,13 +20,20 @@ void SubgridMotion::AddPasses(std::vector<VoxelScan> passes) {
   }
 }
 
-const absl::InlinedVector<uint32_t, 2>* SubgridMotion::ScansIn(uint32_t local) const {
+const absl::InlinedVector<SubgridMotion::ScanPoint, 2>* SubgridMotion::PointsIn(
+    uint32_t local) const {
   auto it = points_.find(local);
   return it == points_.end() ? nullptr : &it->second;
 }
 
-std::vector<VoxelScan> SubgridMotion::Dynamic(const SubgridVoxels& voxels,
-                                              absl::FunctionRef<bool(uint32_t)> is_floor) const {
+size_t SubgridMotion::ScansIn(uint32_t local) const {
+  const auto* points = PointsIn(local);
+  return points == nullptr ? 0 : points->size();
+}
+
+std::vector<VoxelScan> SubgridMotion::Dynamic(
+    const SubgridVoxels& voxels, absl::FunctionRef<bool(uint32_t)> is_floor,
+    absl::FunctionRef<bool(const Eigen::Vector3f&, uint32_t)> saw_through) const {
   std::vector<VoxelScan> passes = passes_;
   std::sort(passes.begin(), passes.end());
   passes.erase(std::unique(passes.begin(), passes.end()), passes.end());
@@ -41,9 +51,10 @@ std::vector<VoxelScan> SubgridMotion::Dynamic(const SubgridVoxels& voxels,
               kk >= voxels.levels()) {
             continue;
           }
-          const auto* scans = ScansIn(voxels.Local(i, j, kk));
-          if (scans != nullptr && std::find(scans->begin(), scans->end(), scan) != scans->end()) {
-            return true;
+          const auto* points = PointsIn(voxels.Local(i, j, kk));
+          if (points == nullptr) continue;
+          for (const ScanPoint& p : *points) {
+            if (p.scan == scan) return true;
           }
         }
       }
@@ -52,10 +63,10 @@ std::vector<VoxelScan> SubgridMotion::Dynamic(const SubgridVoxels& voxels,
   };
   std::vector<VoxelScan> dynamic;
   for (const auto& [local, through] : passes) {
-    const auto* scans = ScansIn(local);
-    if (scans == nullptr || is_floor(local) || measured_near(local, through)) continue;
-    for (uint32_t scan : *scans) {
-      if (scan != through) dynamic.emplace_back(local, scan);
+    const auto* points = PointsIn(local);
+    if (points == nullptr || is_floor(local) || measured_near(local, through)) continue;
+    for (const ScanPoint& p : *points) {
+      if (p.scan != through && saw_through(p.point, through)) dynamic.emplace_back(local, p.scan);
     }
   }
   std::sort(dynamic.begin(), dynamic.end());

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "Eigen/Core"
 #include "absl/container/flat_hash_map.h"
 #include "absl/container/inlined_vector.h"
 #include "absl/functional/function_ref.h"
@@ -17,25 +18,36 @@ using VoxelScan = std::pair<uint32_t, uint32_t>;
 
 // Moving objects in one sub-grid (what the thesis assumes removed, its reference [72]): the
 // points of scan s in voxel v are dynamic when a ray of another scan t passed through v — t saw
-// through where s saw something — and t measured nothing in v or its 26 neighbours. The second
-// condition keeps static surfaces that t's rays graze at a shallow angle: t saw that surface.
+// through where s saw something —, t measured nothing in v or its 26 neighbours (a static surface
+// that t's rays graze at a shallow angle: t saw it) and t's returns all around the direction of v
+// lie beyond it (a ray past an object's silhouette edge: t saw the object beside it).
 class SubgridMotion {
  public:
-  // A point of `scan` in full voxel `local`; before the tracing.
-  void AddPoint(uint32_t local, uint32_t scan);
+  // A point of `scan` in full voxel `local` (metres from the frame's corner: the one its ray was
+  // traced to); before the tracing.
+  void AddPoint(uint32_t local, uint32_t scan, const Eigen::Vector3f& point);
   // Passes recorded by one tracing thread: a ray of `scan` through full voxel `local`.
   void AddPasses(std::vector<VoxelScan> passes);
 
-  // The dynamic (voxel, scan) pairs, sorted; voxels where is_floor(local) are never dynamic
-  // (the floor under a person is the floor).
-  std::vector<VoxelScan> Dynamic(const SubgridVoxels& voxels,
-                                 absl::FunctionRef<bool(uint32_t)> is_floor) const;
+  // The dynamic (voxel, scan) pairs, sorted. Voxels where is_floor(local) are never dynamic
+  // (the floor under a person is the floor); a pass of scan t counts for scan s's point p only
+  // where saw_through(p, t) confirms that t measured beyond p all around its direction: a ray
+  // that crossed the voxel above a surface it grazes, or past an object's silhouette, did not.
+  std::vector<VoxelScan> Dynamic(
+      const SubgridVoxels& voxels, absl::FunctionRef<bool(uint32_t)> is_floor,
+      absl::FunctionRef<bool(const Eigen::Vector3f&, uint32_t)> saw_through) const;
 
-  // Scans with points in `local` (empty for a voxel without points).
-  const absl::InlinedVector<uint32_t, 2>* ScansIn(uint32_t local) const;
+  // The number of scans with points in `local`.
+  size_t ScansIn(uint32_t local) const;
 
  private:
-  absl::flat_hash_map<uint32_t, absl::InlinedVector<uint32_t, 2>> points_;
+  struct ScanPoint {
+    uint32_t scan;
+    Eigen::Vector3f point;
+  };
+  const absl::InlinedVector<ScanPoint, 2>* PointsIn(uint32_t local) const;
+
+  absl::flat_hash_map<uint32_t, absl::InlinedVector<ScanPoint, 2>> points_;
   std::vector<VoxelScan> passes_;
 };
 
