@@ -56,8 +56,9 @@ add_library(scanforge_survey STATIC
 target_link_libraries(scanforge_survey PUBLIC scanforge_store scanforge_proto Eigen3::Eigen
   absl::flat_hash_map PkgConfig::ZSTD)
 
-add_library(scanforge_json STATIC util/json.cc)
-target_link_libraries(scanforge_json PUBLIC protobuf::libprotobuf)
+add_library(scanforge_json STATIC util/json.cc util/json_value.cc)
+target_link_libraries(scanforge_json PUBLIC protobuf::libprotobuf absl::status absl::statusor
+  absl::strings)
 
 # The service interface: a service's definition, its jobs' context, the registry.
 add_library(scanforge_jobs STATIC jobs/job_context.cc jobs/service_registry.cc)

@@ -1,0 +1,73 @@
+#ifndef SCANFORGE_SERVICES_COLLISION_CORRIDOR_INDEX_H_
+#define SCANFORGE_SERVICES_COLLISION_CORRIDOR_INDEX_H_
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "Eigen/Core"
+
+namespace scanforge {
+
+// The environment points of one corridor in a uniform voxel grid, stored sorted by cell (z, then
+// y, then x fastest) with each cell's start offset, so the points of a box are, per (y, z) row of
+// cells, one contiguous run: a box query costs a lookup per row plus the points it returns. Built
+// by a counting sort in O(points + cells).
+class CorridorIndex {
+ public:
+  // Cells are `cell` metres; coarser when the corridor's box would need more than `max_cells`.
+  static CorridorIndex Build(std::vector<Eigen::Vector3d> points, double cell,
+                             int64_t max_cells = int64_t{1} << 24);
+
+  size_t size() const { return points_.size(); }
+  const std::vector<Eigen::Vector3d>& points() const { return points_; }
+  double cell() const { return cell_; }
+  int64_t cells() const { return static_cast<int64_t>(nx_) * ny_ * nz_; }
+  size_t MemoryBytes() const {
+    return points_.capacity() * sizeof(Eigen::Vector3d) + start_.capacity() * sizeof(uint32_t);
+  }
+
+  // Calls visit(p) for every point in the axis-aligned box [lo, hi], and possibly for others in
+  // the cells it touches; stops early when visit returns false.
+  template <typename Visit>
+  void ForEachInBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Visit&& visit) const {
+    if (points_.empty()) return;
+    int x0, x1, y0, y1, z0, z1;
+    if (!CellRange(lo.x(), hi.x(), origin_.x(), nx_, &x0, &x1) ||
+        !CellRange(lo.y(), hi.y(), origin_.y(), ny_, &y0, &y1) ||
+        !CellRange(lo.z(), hi.z(), origin_.z(), nz_, &z0, &z1)) {
+      return;
+    }
+    for (int z = z0; z <= z1; ++z) {
+      for (int y = y0; y <= y1; ++y) {
+        const size_t row = (static_cast<size_t>(z) * ny_ + y) * nx_;
+        const uint32_t end = start_[row + x1 + 1];
+        for (uint32_t i = start_[row + x0]; i < end; ++i) {
+          if (!visit(points_[i])) return;
+        }
+      }
+    }
+  }
+
+ private:
+  bool CellRange(double lo, double hi, double origin, int n, int* a, int* b) const {
+    const double fa = std::floor((lo - origin) * inverse_cell_);
+    const double fb = std::floor((hi - origin) * inverse_cell_);
+    if (fb < 0 || fa >= n || hi < lo) return false;
+    *a = static_cast<int>(std::max(fa, 0.0));
+    *b = static_cast<int>(std::min(fb, static_cast<double>(n - 1)));
+    return true;
+  }
+
+  std::vector<Eigen::Vector3d> points_;
+  std::vector<uint32_t> start_;  // cells() + 1 offsets into points_
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  double cell_ = 0.1;
+  double inverse_cell_ = 10;
+  int nx_ = 0, ny_ = 0, nz_ = 0;
+};
+
+}  // namespace scanforge
+
+#endif  // SCANFORGE_SERVICES_COLLISION_CORRIDOR_INDEX_H_

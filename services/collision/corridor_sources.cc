@@ -1,0 +1,95 @@
+#include "services/collision/corridor_sources.h"
+
+#include "absl/strings/str_format.h"
+#include "common/util/parallel_for.h"
+
+namespace scanforge {
+namespace {
+
+// Corridors are widened to this grid (m) so a path moved a little reuses its cached index.
+constexpr double kCorridorQuantum = 1.0;
+
+}  // namespace
+
+void SelectCorridorPoints(const PointBlock& block, const FloorSurface& floor,
+                          const CorridorBounds& bounds, double floor_margin,
+                          std::vector<Eigen::Vector3d>& selected) {
+  for (size_t i = 0; i < block.size(); ++i) {
+    const Eigen::Vector3d p(block.x[i], block.y[i], block.z[i]);
+    if (p.x() < bounds.min.x() || p.x() > bounds.max.x() || p.y() < bounds.min.y() ||
+        p.y() > bounds.max.y() || p.z() > bounds.max_z) {
+      continue;
+    }
+    const double floor_height = floor.HeightAt(p.x(), p.y()).value_or(bounds.fallback_floor);
+    if (EnvironmentFilter(p, floor_height, floor_margin)) selected.push_back(p);
+  }
+}
+
+std::shared_ptr<const CorridorIndex> CorridorCache::Find(const std::string& key) {
+  absl::MutexLock lock(&mu_);
+  auto it = entries_.find(key);
+  if (it == entries_.end()) return nullptr;
+  recency_.splice(recency_.begin(), recency_, it->second.recency);
+  return it->second.index;
+}
+
+void CorridorCache::Insert(const std::string& key, std::shared_ptr<const CorridorIndex> index) {
+  absl::MutexLock lock(&mu_);
+  if (entries_.contains(key)) return;
+  recency_.push_front(key);
+  bytes_ += index->MemoryBytes();
+  entries_[key] = {std::move(index), recency_.begin()};
+  // The newest entry stays even when it alone is over the budget: its caller holds it anyway.
+  while (bytes_ > max_bytes_ && recency_.size() > 1) {
+    auto last = entries_.find(recency_.back());
+    bytes_ -= last->second.index->MemoryBytes();
+    entries_.erase(last);
+    recency_.pop_back();
+  }
+}
+
+size_t CorridorCache::bytes() const {
+  absl::MutexLock lock(&mu_);
+  return bytes_;
+}
+
+absl::StatusOr<std::shared_ptr<const CorridorIndex>> SurveyCorridors::Corridor(
+    const CorridorBounds& requested) {
+  const CorridorBounds bounds = requested.Quantized(kCorridorQuantum);
+  const v1::SurveyRecord& record = survey_->record();
+  const std::string key = absl::StrFormat(
+      "%s/%s/%.3f,%.3f,%.3f,%.3f,%.3f,%.3f/%.4f/%.4f", record.id(), record.generation(),
+      bounds.min.x(), bounds.min.y(), bounds.max.x(), bounds.max.y(), bounds.max_z,
+      bounds.fallback_floor, options_.floor_margin, options_.index_cell);
+  if (std::shared_ptr<const CorridorIndex> cached = cache_->Find(key)) return cached;
+
+  const std::vector<TileCoord> tiles =
+      survey_->TilesIn(bounds.min.x(), bounds.min.y(), bounds.max.x(), bounds.max.y());
+  std::vector<std::vector<Eigen::Vector3d>> per_tile(tiles.size());
+  absl::Status read = ParallelFor(tiles.size(), options_.threads, [&](size_t t) {
+    return survey_->ReadTile(tiles[t], [&](uint32_t, const PointBlock& block) {
+      SelectCorridorPoints(block, *floor_, bounds, options_.floor_margin, per_tile[t]);
+      return absl::OkStatus();
+    });
+  });
+  if (!read.ok()) return read;
+  std::vector<Eigen::Vector3d> points;
+  for (std::vector<Eigen::Vector3d>& tile : per_tile) {
+    points.insert(points.end(), tile.begin(), tile.end());
+    std::vector<Eigen::Vector3d>().swap(tile);
+  }
+  auto index = std::make_shared<const CorridorIndex>(
+      CorridorIndex::Build(std::move(points), options_.index_cell));
+  cache_->Insert(key, index);
+  return index;
+}
+
+absl::StatusOr<std::shared_ptr<const CorridorIndex>> PointCloudCorridors::Corridor(
+    const CorridorBounds& bounds) {
+  std::vector<Eigen::Vector3d> points;
+  SelectCorridorPoints(*points_, *floor_, bounds, options_.floor_margin, points);
+  return std::make_shared<const CorridorIndex>(
+      CorridorIndex::Build(std::move(points), options_.index_cell));
+}
+
+}  // namespace scanforge
