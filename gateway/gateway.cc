@@ -66,6 +66,9 @@ absl::StatusOr<std::unique_ptr<Gateway>> Gateway::Start(const GatewayOptions& op
       std::make_unique<DataServiceImpl>(gateway->blobs_.get(), gateway->store_.get(),
                                         gateway->database_.get(), auth, options.max_upload_bytes));
   gateway->services_.push_back(std::make_unique<StoreServiceImpl>(gateway->store_.get(), auth));
+  for (const RpcServiceFactory& make : options.rpc_services) {
+    gateway->services_.push_back(make(gateway->store_.get(), auth));
+  }
 
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();

@@ -10,6 +10,7 @@
 
 #include "absl/status/statusor.h"
 #include "absl/synchronization/notification.h"
+#include "common/jobs/service_registry.h"
 #include "common/rpc/auth.h"
 #include "common/store/blob_store.h"
 #include "common/store/local_store.h"
@@ -30,6 +31,9 @@ struct GatewayOptions {
   int64_t reaper_interval_ms = 200;
   JobQueueOptions queue;
   RocksDatabaseOptions database;
+  // Interactive services of the services hosted in this process (`scanforge serve`), served on
+  // the gateway's port on its store and tokens.
+  std::vector<RpcServiceFactory> rpc_services;
 };
 
 // The gateway: the RocksDB store, the job queue and the public and internal gRPC services

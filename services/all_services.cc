@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "services/checksum/adapter/checksum_service.h"
+#include "services/collision/adapter/collision_service.h"
 #include "services/ground/adapter/ground_service.h"
 #include "services/ingest/adapter/ingest_service.h"
 
@@ -15,6 +16,7 @@ const ServiceRegistry& AllServices() {
         ChecksumService(),
         IngestService(),
         GroundService(),
+        CollisionService(),
     });
     if (!created.ok()) {
       // Two services claiming one name or kind is a bug of this build, not of its input.

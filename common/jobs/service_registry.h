@@ -4,6 +4,7 @@
 #include <google/protobuf/descriptor.h>
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,7 +13,13 @@
 #include "absl/status/statusor.h"
 #include "common/jobs/job_context.h"
 
+namespace grpc {
+class Service;
+}
+
 namespace scanforge {
+
+class Authorizer;
 
 // Runs one job. OK completes it with the context's results. An error fails the attempt:
 // INVALID_ARGUMENT, NOT_FOUND, FAILED_PRECONDITION, OUT_OF_RANGE, DATA_LOSS, UNIMPLEMENTED and
@@ -37,12 +44,21 @@ struct ServiceCommand {
   int (*run)(int argc, char** argv) = nullptr;
 };
 
+// A service's interactive gRPC service (beside its jobs), made once by each process that hosts
+// the service: on the surveys of `store`, checking callers with `auth` (nullptr: every call is
+// allowed, for a host that is reached only through an authenticating one).
+using RpcServiceFactory =
+    std::function<std::unique_ptr<grpc::Service>(Store* store, const Authorizer* auth)>;
+
 // Everything the worker, `scanforge serve`, the CLI and the gateway know of a service.
 struct ServiceDefinition {
   std::string name;  // as in --services
   std::string summary;
   std::vector<JobKind> kinds;
   std::optional<ServiceCommand> command = std::nullopt;
+  // Empty for services with jobs only. `scanforge serve` registers it on its gateway's port for
+  // the services its in-process workers host (services/README.md, "Interactive services").
+  RpcServiceFactory rpc_service = nullptr;
 };
 
 // The services one binary hosts.

@@ -9,6 +9,8 @@ add_library(scanforge_collision STATIC
   corridor_sources.cc
   environment.cc
   exchange_json.cc
+  layout_map.cc
+  mesh_decomposition.cc
   obb_tree.cc
   oriented_box.cc
   path_check.cc
@@ -16,10 +18,14 @@ add_library(scanforge_collision STATIC
   pose_checker.cc
   safety_zone.cc
   vehicle.cc
+  vehicle_loader.cc
 )
+
 target_link_libraries(scanforge_collision PUBLIC scanforge_ground scanforge_json scanforge_proto
   scanforge_survey scanforge_util Eigen3::Eigen absl::status absl::statusor absl::strings
   absl::str_format absl::flat_hash_map absl::flat_hash_set absl::synchronization qhull_r
-  Threads::Threads)
+  assimp::assimp Threads::Threads)
 # The per-pose loops are the service's latency.
 target_compile_options(scanforge_collision PRIVATE -O3)
+
+add_subdirectory(adapter)

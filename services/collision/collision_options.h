@@ -11,6 +11,12 @@ namespace scanforge {
 
 // Everything a collision check runs with; the defaults are CollisionParams' declared ones.
 struct CollisionOptions {
+  // A job's threads: two, as the other services' jobs.
+  CollisionOptions() {
+    path.threads = 2;
+    corridor.threads = 2;
+  }
+
   PathCheckOptions path;
   CorridorOptions corridor;
   double floor_resolution = 0.05;

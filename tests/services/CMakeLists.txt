@@ -2,7 +2,7 @@ add_executable(services_test services_test.cc)
 target_link_libraries(services_test PRIVATE scanforge_services scanforge_cli GTest::gmock
   GTest::gtest_main)
 target_compile_definitions(services_test PRIVATE SCANFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(services_test DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(services_test TEST_PREFIX services. DISCOVERY_TIMEOUT 60)
 
 # Every service command's --help lists its own flags and no gateway flag; a flag of another
 # command is a usage error (exit 2).

@@ -7,7 +7,7 @@ bin="$1"
 failed=0
 fail() { echo "FAIL: $*" >&2; failed=1; }
 
-for command in ingest ground export submit jobs watch fetch cancel health upload serve; do
+for command in ingest ground collision export submit jobs watch fetch cancel health upload serve; do
   help="$("$bin" "$command" --help)" || fail "$command --help exited $?"
   grep -q "^Usage: scanforge $command" <<<"$help" || fail "$command --help has no usage line"
   if [[ "$command" != serve ]] && grep -q -- "--lease_ms\|--tokens_file\|--sync_writes" <<<"$help"; then
@@ -16,6 +16,9 @@ for command in ingest ground export submit jobs watch fetch cancel health upload
 done
 grep -q -- "--grow_radius" <<<"$("$bin" ground --help)" || fail "ground --help lacks --grow_radius"
 grep -q -- "--survey" <<<"$("$bin" ground --help)" || fail "ground --help lacks --survey"
+for flag in --survey --vehicle --path --out --input --ground --floor_margin; do
+  grep -q -- "$flag" <<<"$("$bin" collision --help)" || fail "collision --help lacks $flag"
+done
 
 "$bin" ground --kind=x --lease_ms=5 --out=/tmp/x >/dev/null 2>&1
 [[ $? -eq 2 ]] || fail "ground with another command's flags did not exit 2"

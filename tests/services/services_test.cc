@@ -14,6 +14,7 @@
 #include "gtest/gtest.h"
 #include "scanforge/v1/options.pb.h"
 #include "services/all_services.h"
+#include "services/collision/collision_options.h"
 #include "services/ground/adapter/ground_job.h"
 #include "services/ingest/ingest.h"
 
@@ -111,6 +112,34 @@ TEST(ParamDefaultsTest, IngestParamsAgreeWithIngestOptions) {
   EXPECT_DOUBLE_EQ(a->tiling.tile_size, b->tiling.tile_size);
   EXPECT_DOUBLE_EQ(a->tiling.tile_size, IngestOptions().tiling.tile_size);
   EXPECT_EQ(a->name, b->name);
+}
+
+TEST(ParamDefaultsTest, CollisionParamsAgreeWithCollisionOptions) {
+  v1::CollisionParams declared;
+  ASSERT_TRUE(cli::ApplyDeclaredDefaults(declared).ok());
+  absl::StatusOr<CollisionOptions> a = CollisionOptionsFromParams(declared);
+  absl::StatusOr<CollisionOptions> b = CollisionOptionsFromParams(v1::CollisionParams());
+  ASSERT_TRUE(a.ok()) << a.status();
+  ASSERT_TRUE(b.ok()) << b.status();
+  const CollisionOptions own;
+  for (const CollisionOptions* o : {&*a, &*b}) {
+    EXPECT_DOUBLE_EQ(o->corridor.floor_margin, own.corridor.floor_margin);
+    EXPECT_DOUBLE_EQ(o->corridor.floor_margin, 0.01);  // the floor_margin
+    EXPECT_DOUBLE_EQ(o->corridor.index_cell, own.corridor.index_cell);
+    EXPECT_DOUBLE_EQ(o->path.check.clearance_cap, own.path.check.clearance_cap);
+    EXPECT_DOUBLE_EQ(o->path.check.clearance_cap, 1.0);  // clearances capped at 1 m
+    EXPECT_EQ(o->path.check.clearance, own.path.check.clearance);
+    EXPECT_DOUBLE_EQ(o->path.poses.step, own.path.poses.step);
+    EXPECT_DOUBLE_EQ(o->path.poses.normal_baseline, own.path.poses.normal_baseline);
+    EXPECT_DOUBLE_EQ(o->floor_resolution, own.floor_resolution);
+    EXPECT_EQ(o->path.threads, own.path.threads);
+    EXPECT_EQ(o->decomposition.max_parts, own.decomposition.max_parts);
+    EXPECT_EQ(o->decomposition.voxels, own.decomposition.voxels);
+    EXPECT_DOUBLE_EQ(o->decomposition.concavity, own.decomposition.concavity);
+  }
+  v1::CollisionParams bad;
+  bad.set_threads(1000);
+  EXPECT_THAT(CollisionOptionsFromParams(bad).status().message(), ::testing::HasSubstr("threads"));
 }
 
 TEST(ParamDefaultsTest, OutOfRangeValuesNameTheField) {

@@ -2,6 +2,7 @@
 // process, nothing else to install or start.
 #include <unistd.h>
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 
@@ -62,6 +63,13 @@ int RunServeCommand(int argc, char** argv) {
   absl::StatusOr<std::vector<std::string>> kinds = registry.KindsOf(services);
   if (!kinds.ok()) return UsageError(kCommand, kinds.status().message());
   options.queue.known_kinds = registry.kinds();
+  // The in-process workers' services answer their interactive calls on this port.
+  for (const ServiceDefinition& service : registry.services()) {
+    const bool hosted = services.empty() ||
+                        std::find(services.begin(), services.end(), service.name) != services.end();
+    if (workers > 0 && hosted && service.rpc_service)
+      options.rpc_services.push_back(service.rpc_service);
+  }
   if (options.tokens_file.empty() && !options.insecure_no_auth) {
     absl::StatusOr<ServeTokens> tokens = EnsureServeTokens(options.data_dir);
     if (!tokens.ok()) return Fail(kCommand, tokens.status());

@@ -77,16 +77,10 @@ int RunGroundCommand(int argc, char** argv) {
 
   absl::StatusOr<cli::LocalStoreSession> session = cli::LocalStoreSession::Open(data_dir);
   if (!session.ok()) return cli::Fail(kCommand, session.status());
-  std::string survey_id = params.survey_id();
-  if (!files.empty()) {
-    for (const std::string& file : files) ingest.add_paths(file);
-    absl::StatusOr<IngestOutcome> outcome = IngestLocalFiles(*session, ingest);
-    if (!outcome.ok()) return cli::Fail(kCommand, outcome.status());
-    survey_id = outcome->survey.id();
-    std::fprintf(stderr, "survey %s: %llu points\n", survey_id.c_str(),
-                 static_cast<unsigned long long>(outcome->survey.point_count()));
-  }
-  absl::StatusOr<SurveyReader> survey = SurveyReader::Open(session->store.get(), survey_id);
+  absl::StatusOr<std::string> survey_id =
+      CommandSurvey(*session, files, ingest, params.survey_id());
+  if (!survey_id.ok()) return cli::Fail(kCommand, survey_id.status());
+  absl::StatusOr<SurveyReader> survey = SurveyReader::Open(session->store.get(), *survey_id);
   if (!survey.ok()) return cli::Fail(kCommand, survey.status());
 
   const bool tty = cli::IsTty(stderr);

@@ -73,4 +73,16 @@ absl::StatusOr<IngestOutcome> IngestLocalFiles(cli::LocalStoreSession& session,
   return outcome;
 }
 
+absl::StatusOr<std::string> CommandSurvey(cli::LocalStoreSession& session,
+                                          const std::vector<std::string>& files,
+                                          v1::IngestParams params, const std::string& survey_id) {
+  if (files.empty()) return survey_id;
+  for (const std::string& file : files) params.add_paths(file);
+  absl::StatusOr<IngestOutcome> outcome = IngestLocalFiles(session, params);
+  if (!outcome.ok()) return outcome.status();
+  std::fprintf(stderr, "survey %s: %llu points\n", outcome->survey.id().c_str(),
+               static_cast<unsigned long long>(outcome->survey.point_count()));
+  return outcome->survey.id();
+}
+
 }  // namespace scanforge

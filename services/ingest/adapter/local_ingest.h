@@ -25,6 +25,12 @@ absl::Status AddIngestFlags(cli::FlagSet& flags, v1::IngestParams& params);
 absl::StatusOr<IngestOutcome> IngestLocalFiles(cli::LocalStoreSession& session,
                                                const v1::IngestParams& params);
 
+// The survey an offline command works on: `survey_id`, or, when `files` are given, the survey
+// ingesting them with `params` commits (its size printed to stderr).
+absl::StatusOr<std::string> CommandSurvey(cli::LocalStoreSession& session,
+                                          const std::vector<std::string>& files,
+                                          v1::IngestParams params, const std::string& survey_id);
+
 }  // namespace scanforge
 
 #endif  // SCANFORGE_SERVICES_INGEST_ADAPTER_LOCAL_INGEST_H_
