@@ -10,13 +10,15 @@ packages=(
   libabsl-dev libeigen3-dev librocksdb-dev libspdlog-dev libfmt-dev libzstd-dev libssl-dev
   zlib1g-dev libgtest-dev libgmock-dev libbenchmark-dev
   openssl libexpat1-dev libpcl-dev libopencv-dev libembree-dev libclang-rt-14-dev
+  libqhull-dev libassimp-dev
   docker-compose python3-grpcio python3-yaml
 )
 # Node runs the independent E57 check (web-e57). A machine that already has node and npm (from
 # any source) keeps them: Debian's packages conflict with other installs.
 command -v node >/dev/null 2>&1 || packages+=(nodejs)
 command -v npm >/dev/null 2>&1 || packages+=(npm)
-if [[ "${1:-}" == --bench ]]; then packages+=(pcl-tools saga); fi
+# FCL and OctoMap: the collision benchmark's peers (bench/collision, not built without them).
+if [[ "${1:-}" == --bench ]]; then packages+=(pcl-tools saga libfcl-dev liboctomap-dev); fi
 
 missing=()
 for p in "${packages[@]}"; do
