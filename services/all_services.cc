@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "services/checksum/adapter/checksum_service.h"
+#include "services/collision/adapter/collision_service.h"
 #include "services/floorplan/adapter/floorplan_service.h"
 #include "services/ground/adapter/ground_service.h"
 #include "services/ingest/adapter/ingest_service.h"
@@ -17,6 +18,7 @@ const ServiceRegistry& AllServices() {
         IngestService(),
         GroundService(),
         FloorplanService(),
+        CollisionService(),
     });
     if (!created.ok()) {
       // Two services claiming one name or kind is a bug of this build, not of its input.
