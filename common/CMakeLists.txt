@@ -1,6 +1,7 @@
 add_library(scanforge_util STATIC
   util/atomic_file.cc
   util/clock.cc
+  util/csv_lines.cc
   util/file.cc
   util/ids.cc
   util/media_type.cc
@@ -9,6 +10,7 @@ add_library(scanforge_util STATIC
   util/numbers.cc
   util/scoped_directory.cc
   util/sha256.cc
+  util/staging_directory.cc
   util/signals.cc
 )
 target_link_libraries(scanforge_util PUBLIC

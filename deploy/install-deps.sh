@@ -10,6 +10,7 @@ packages=(
   libabsl-dev libeigen3-dev librocksdb-dev libspdlog-dev libfmt-dev libzstd-dev libssl-dev
   zlib1g-dev libgtest-dev libgmock-dev libbenchmark-dev
   openssl libexpat1-dev libpcl-dev libopencv-dev libembree-dev libclang-rt-14-dev
+  libdxflib-dev python3-ezdxf
   docker-compose python3-grpcio python3-yaml
 )
 # Node runs the independent E57 check (web-e57). A machine that already has node and npm (from

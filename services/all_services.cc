@@ -6,6 +6,7 @@
 #include "services/checksum/adapter/checksum_service.h"
 #include "services/ground/adapter/ground_service.h"
 #include "services/ingest/adapter/ingest_service.h"
+#include "services/scanplan/adapter/scanplan_service.h"
 
 namespace scanforge {
 
@@ -15,6 +16,7 @@ const ServiceRegistry& AllServices() {
         ChecksumService(),
         IngestService(),
         GroundService(),
+        ScanplanService(),
     });
     if (!created.ok()) {
       // Two services claiming one name or kind is a bug of this build, not of its input.

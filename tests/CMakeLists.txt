@@ -66,3 +66,4 @@ target_compile_definitions(ingest_memory_test PRIVATE SCANFORGE_CLI_BIN="$<TARGE
 add_dependencies(ingest_memory_test scanforge)
 gtest_discover_tests(ingest_memory_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 add_subdirectory(ground)
+add_subdirectory(scanplan)

@@ -10,6 +10,7 @@
 #include "absl/strings/string_view.h"
 #include "absl/synchronization/mutex.h"
 #include "common/store/store.h"
+#include "common/util/scoped_directory.h"
 #include "scanforge/v1/common.pb.h"
 #include "scanforge/v1/jobs.pb.h"
 #include "scanforge/v1/store.pb.h"
@@ -58,6 +59,15 @@ class JobContext {
   // Streams the file at `path` into a blob under this job's lease (checking for a stop between
   // chunks) and publishes it as result `name`, its media type from the name.
   absl::Status AddResultFile(absl::string_view name, const std::string& path);
+  // AddResultFile for each file `name` of `dir`, in order, reporting each as the "publish" stage.
+  template <typename Names>
+  absl::Status AddResultFiles(const Names& names, const ScopedDirectory& dir) {
+    for (const std::string& name : names) {
+      SetProgress("publish", 0, name);
+      if (absl::Status s = AddResultFile(name, dir.Path(name)); !s.ok()) return s;
+    }
+    return absl::OkStatus();
+  }
   // Publishes an already written blob as result `name`.
   void AddResultBlob(absl::string_view name, const BlobInfo& blob);
   // A record written in the same atomic batch as the SUCCEEDED state.

@@ -10,7 +10,7 @@
 #include "absl/strings/ascii.h"
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
-#include "absl/strings/str_split.h"
+#include "common/util/csv_lines.h"
 #include "common/util/numbers.h"
 
 namespace scanforge {
@@ -44,23 +44,21 @@ absl::StatusOr<OriginTable> ParseOrigins(absl::string_view text, absl::string_vi
   if (absl::StartsWith(absl::StripLeadingAsciiWhitespace(text), "{"))
     return ParseJson(text, source);
   OriginTable table;
-  int line_number = 0;
-  for (absl::string_view line : absl::StrSplit(text, '\n')) {
-    ++line_number;
-    line = absl::StripAsciiWhitespace(line);
-    if (line.empty() || absl::StartsWith(line, "#")) continue;
-    std::vector<absl::string_view> fields = absl::StrSplit(line, absl::ByAnyChar(",;\t"));
-    double xyz[3];
-    const bool numeric = fields.size() == 4 && ParseNumber(fields[1], &xyz[0]) &&
-                         ParseNumber(fields[2], &xyz[1]) && ParseNumber(fields[3], &xyz[2]);
-    if (!numeric) {
-      if (line_number == 1 && table.empty()) continue;  // a header line
-      return absl::InvalidArgumentError(
-          absl::StrCat(source, ":", line_number, ": expected 'name,x,y,z'"));
-    }
-    table[std::string(absl::StripAsciiWhitespace(fields[0]))] =
-        Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
-  }
+  absl::Status status =
+      ForEachCsvLine(text, [&](int line_number, const std::vector<absl::string_view>& fields) {
+        double xyz[3];
+        const bool numeric = fields.size() == 4 && ParseNumber(fields[1], &xyz[0]) &&
+                             ParseNumber(fields[2], &xyz[1]) && ParseNumber(fields[3], &xyz[2]);
+        if (!numeric) {
+          if (line_number == 1 && table.empty()) return absl::OkStatus();  // a header line
+          return absl::InvalidArgumentError(
+              absl::StrCat(source, ":", line_number, ": expected 'name,x,y,z'"));
+        }
+        table[std::string(absl::StripAsciiWhitespace(fields[0]))] =
+            Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+        return absl::OkStatus();
+      });
+  if (!status.ok()) return status;
   if (table.empty()) return absl::InvalidArgumentError(absl::StrCat(source, ": no stations"));
   return table;
 }

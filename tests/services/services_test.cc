@@ -16,6 +16,7 @@
 #include "services/all_services.h"
 #include "services/ground/adapter/ground_job.h"
 #include "services/ingest/ingest.h"
+#include "services/scanplan/adapter/scanplan_job.h"
 
 namespace scanforge {
 namespace {
@@ -111,6 +112,36 @@ TEST(ParamDefaultsTest, IngestParamsAgreeWithIngestOptions) {
   EXPECT_DOUBLE_EQ(a->tiling.tile_size, b->tiling.tile_size);
   EXPECT_DOUBLE_EQ(a->tiling.tile_size, IngestOptions().tiling.tile_size);
   EXPECT_EQ(a->name, b->name);
+}
+
+// The declared defaults of ScanplanParams are the thesis's (§6.4), as ScanplanOptions has them.
+TEST(ParamDefaultsTest, ScanplanParamsAgreeWithScanplanOptions) {
+  v1::ScanplanParams declared;
+  ASSERT_TRUE(cli::ApplyDeclaredDefaults(declared).ok());
+  absl::StatusOr<ScanplanOptions> a = ScanplanOptionsFromParams(declared);
+  absl::StatusOr<ScanplanOptions> b = ScanplanOptionsFromParams(v1::ScanplanParams());
+  ASSERT_TRUE(a.ok()) << a.status();
+  ASSERT_TRUE(b.ok()) << b.status();
+  const ScanplanOptions thesis;
+  for (const ScanplanOptions* o : {&*a, &*b}) {
+    EXPECT_DOUBLE_EQ(o->cell, thesis.cell);
+    EXPECT_DOUBLE_EQ(o->lines_per_m2, thesis.lines_per_m2);
+    EXPECT_DOUBLE_EQ(o->overlap, thesis.overlap);
+    EXPECT_DOUBLE_EQ(o->scanner_height, thesis.scanner_height);
+    EXPECT_DOUBLE_EQ(o->resolution_mrad, thesis.resolution_mrad);
+    EXPECT_DOUBLE_EQ(o->min_range, thesis.min_range);
+    EXPECT_DOUBLE_EQ(o->max_range, thesis.max_range);
+    EXPECT_DOUBLE_EQ(o->max_incidence_deg, thesis.max_incidence_deg);
+    EXPECT_DOUBLE_EQ(o->min_incidence_deg, thesis.min_incidence_deg);
+    EXPECT_EQ(o->layer, thesis.layer);
+    EXPECT_EQ(o->reduce, thesis.reduce);
+    EXPECT_EQ(o->route, thesis.route);
+    EXPECT_EQ(o->threads, thesis.threads);
+  }
+  EXPECT_DOUBLE_EQ(thesis.scanner_height, 2);
+  EXPECT_DOUBLE_EQ(thesis.resolution_mrad, 1.25);
+  EXPECT_DOUBLE_EQ(thesis.max_incidence_deg, 87.5);
+  EXPECT_DOUBLE_EQ(thesis.overlap, 0.33);
 }
 
 TEST(ParamDefaultsTest, OutOfRangeValuesNameTheField) {

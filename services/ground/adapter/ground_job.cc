@@ -12,11 +12,9 @@
 #include "common/formats/las/las_writer.h"
 #include "common/formats/registry.h"
 #include "common/raster/color_scale.h"
-#include "common/util/atomic_file.h"
-#include "common/util/ids.h"
 #include "common/util/json.h"
 #include "common/util/memory.h"
-#include "common/util/scoped_directory.h"
+#include "common/util/staging_directory.h"
 #include "services/ground/analysis/deviation_map.h"
 #include "services/ground/fill/provenance.h"
 #include "services/ground/point_spacing.h"
@@ -24,58 +22,7 @@
 namespace scanforge {
 namespace {
 
-namespace fs = std::filesystem;
-
 double Or(double value, double fallback) { return value != 0 ? value : fallback; }
-
-// A directory inside the output directory that holds the deliverables until all of them are
-// written; removed, with whatever it still holds, when the job ends.
-class Staging {
- public:
-  static absl::StatusOr<Staging> Create(const std::string& out_dir) {
-    std::error_code error;
-    fs::create_directories(out_dir, error);
-    if (error) return absl::UnavailableError(absl::StrCat(out_dir, ": ", error.message()));
-    absl::StatusOr<ScopedDirectory> dir = ScopedDirectory::Create(
-        (fs::path(out_dir) /
-         absl::StrCat(".ground-", NewSortableId("", absl::ToUnixMillis(absl::Now()))))
-            .string());
-    if (!dir.ok()) return dir.status();
-    Staging staging;
-    staging.out_ = out_dir;
-    staging.dir_ = *std::move(dir);
-    return staging;
-  }
-
-  std::string Path(absl::string_view name) const { return dir_.Path(name); }
-  std::string ScratchDir() const { return Path("scratch"); }
-
-  absl::Status Write(absl::string_view name, absl::string_view bytes) {
-    files_.emplace_back(name);
-    return WriteFileAtomically(Path(name), bytes, 0644);
-  }
-  // A file a writer fills in itself.
-  std::string Add(absl::string_view name) {
-    files_.emplace_back(name);
-    return Path(name);
-  }
-  // Moves every file into the output directory.
-  absl::Status Publish() {
-    for (const std::string& name : files_) {
-      std::error_code error;
-      fs::rename(Path(name), fs::path(out_) / name, error);
-      if (error)
-        return absl::UnavailableError(absl::StrCat("publishing ", name, ": ", error.message()));
-    }
-    return absl::OkStatus();
-  }
-  const std::vector<std::string>& files() const { return files_; }
-
- private:
-  std::string out_;
-  ScopedDirectory dir_;
-  std::vector<std::string> files_;
-};
 
 uint32_t CommonFields(const SurveyReader& survey) {
   uint32_t fields = kFieldIntensity | kFieldColor;
@@ -88,7 +35,8 @@ uint32_t CommonFields(const SurveyReader& survey) {
 
 // The frame beside the height grid and its provenance raster (both written in place by the gap
 // filling), and what the provenance codes mean.
-absl::Status WriteHeightGridMeta(const GridFrame& f, double max_gap_width_m, Staging& staging) {
+absl::Status WriteHeightGridMeta(const GridFrame& f, double max_gap_width_m,
+                                 StagingDirectory& staging) {
   return staging.Write(
       kHeightGridMetaFile,
       absl::StrCat(
@@ -313,14 +261,14 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
                                               const std::string& out_dir,
                                               const GroundMonitor& monitor) {
   const auto start = std::chrono::steady_clock::now();
-  absl::StatusOr<Staging> staging = Staging::Create(out_dir);
+  absl::StatusOr<StagingDirectory> staging = StagingDirectory::Create(out_dir, "ground");
   if (!staging.ok()) return staging.status();
   v1::GroundReport report;
   absl::StatusOr<GroundOptions> segmentation_options =
       WithDerivedLengths(survey, options, *report.mutable_lengths());
   if (!segmentation_options.ok()) return segmentation_options.status();
   absl::StatusOr<std::unique_ptr<GroundSegmentation>> segmentation =
-      GroundSegmentation::Create(&survey, *segmentation_options, staging->ScratchDir());
+      GroundSegmentation::Create(&survey, *segmentation_options, staging->Path("scratch"));
   if (!segmentation.ok()) return segmentation.status();
   // Phase 6's lowest points, the filled grid (a deliverable) and the deviation map live in files
   // and are passed over a block or a band at a time.

@@ -28,11 +28,7 @@ absl::Status RunGround(JobContext& context) {
   monitor.check_stop = [&] { return context.CheckStop(); };
   absl::StatusOr<v1::GroundReport> report = RunGroundJob(*survey, *options, spool->path(), monitor);
   if (!report.ok()) return report.status();
-  for (const std::string& name : report->files()) {
-    context.SetProgress("publish", 0, name);
-    if (absl::Status s = context.AddResultFile(name, spool->Path(name)); !s.ok()) return s;
-  }
-  return absl::OkStatus();
+  return context.AddResultFiles(report->files(), *spool);
 }
 
 }  // namespace
