@@ -3,8 +3,8 @@
 #   bash bench/run.sh BUILD_DIR [extra jobs_bench flags...]
 # Extra flags are passed on, e.g. `bash bench/run.sh build --jobs=5000 --scenarios=latency`.
 # Then the ground benchmarks (bench/ground/README.md: throughput, memory, quality, PMF) and the
-# gap-filling comparison with SAGA (bench/gap_fill/README.md); BENCH_ONLY=jobs|ground|gap_fill
-# runs one of them.
+# gap-filling comparison with SAGA (bench/gap_fill/README.md) and the scan planner
+# (bench/scanplan/README.md); BENCH_ONLY=jobs|ground|gap_fill|scanplan runs one of them.
 set -euo pipefail
 
 BUILD_DIR="${1:-build}"
@@ -37,4 +37,8 @@ fi
 if [[ -z "$only" || "$only" == gap_fill ]]; then
   echo "== gap filling vs SAGA (bench/gap_fill/README.md)"
   bash bench/gap_fill/run_saga_compare.sh "${BUILD_DIR}"
+fi
+if [[ -z "$only" || "$only" == scanplan ]]; then
+  echo "== scanplan_bench (bench/scanplan/README.md)"
+  "${BUILD_DIR}/bench/scanplan/scanplan_bench" --areas=25000,67500 --lines=50,100
 fi
