@@ -8,7 +8,6 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
-#include "absl/time/clock.h"
 #include "common/formats/las/las_writer.h"
 #include "common/formats/registry.h"
 #include "common/raster/color_scale.h"
