@@ -1,6 +1,7 @@
 add_library(scanforge_util STATIC
   util/atomic_file.cc
   util/clock.cc
+  util/csv_lines.cc
   util/file.cc
   util/ids.cc
   util/media_type.cc

@@ -11,6 +11,7 @@ packages=(
   zlib1g-dev libgtest-dev libgmock-dev libbenchmark-dev
   openssl libexpat1-dev libpcl-dev libopencv-dev libembree-dev libclang-rt-14-dev
   libqhull-dev libassimp-dev
+  libdxflib-dev python3-ezdxf
   docker-compose python3-grpcio python3-yaml
 )
 # Node runs the independent E57 check (web-e57). A machine that already has node and npm (from

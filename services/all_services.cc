@@ -8,6 +8,7 @@
 #include "services/floorplan/adapter/floorplan_service.h"
 #include "services/ground/adapter/ground_service.h"
 #include "services/ingest/adapter/ingest_service.h"
+#include "services/scanplan/adapter/scanplan_service.h"
 
 namespace scanforge {
 
@@ -19,6 +20,7 @@ const ServiceRegistry& AllServices() {
         GroundService(),
         FloorplanService(),
         CollisionService(),
+        ScanplanService(),
     });
     if (!created.ok()) {
       // Two services claiming one name or kind is a bug of this build, not of its input.

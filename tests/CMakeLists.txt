@@ -68,3 +68,4 @@ gtest_discover_tests(ingest_memory_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 
 add_subdirectory(ground)
 add_subdirectory(floorplan)
 add_subdirectory(collision)
+add_subdirectory(scanplan)

@@ -17,6 +17,7 @@
 #include "services/collision/collision_options.h"
 #include "services/ground/adapter/ground_job.h"
 #include "services/ingest/ingest.h"
+#include "services/scanplan/adapter/scanplan_job.h"
 
 namespace scanforge {
 namespace {
@@ -140,6 +141,34 @@ TEST(ParamDefaultsTest, CollisionParamsAgreeWithCollisionOptions) {
   v1::CollisionParams bad;
   bad.set_threads(1000);
   EXPECT_THAT(CollisionOptionsFromParams(bad).status().message(), ::testing::HasSubstr("threads"));
+// The declared defaults of ScanplanParams are the thesis's (§6.4), as ScanplanOptions has them.
+TEST(ParamDefaultsTest, ScanplanParamsAgreeWithScanplanOptions) {
+  v1::ScanplanParams declared;
+  ASSERT_TRUE(cli::ApplyDeclaredDefaults(declared).ok());
+  absl::StatusOr<ScanplanOptions> a = ScanplanOptionsFromParams(declared);
+  absl::StatusOr<ScanplanOptions> b = ScanplanOptionsFromParams(v1::ScanplanParams());
+  ASSERT_TRUE(a.ok()) << a.status();
+  ASSERT_TRUE(b.ok()) << b.status();
+  const ScanplanOptions thesis;
+  for (const ScanplanOptions* o : {&*a, &*b}) {
+    EXPECT_DOUBLE_EQ(o->cell, thesis.cell);
+    EXPECT_DOUBLE_EQ(o->lines_per_m2, thesis.lines_per_m2);
+    EXPECT_DOUBLE_EQ(o->overlap, thesis.overlap);
+    EXPECT_DOUBLE_EQ(o->scanner_height, thesis.scanner_height);
+    EXPECT_DOUBLE_EQ(o->resolution_mrad, thesis.resolution_mrad);
+    EXPECT_DOUBLE_EQ(o->min_range, thesis.min_range);
+    EXPECT_DOUBLE_EQ(o->max_range, thesis.max_range);
+    EXPECT_DOUBLE_EQ(o->max_incidence_deg, thesis.max_incidence_deg);
+    EXPECT_DOUBLE_EQ(o->min_incidence_deg, thesis.min_incidence_deg);
+    EXPECT_EQ(o->layer, thesis.layer);
+    EXPECT_EQ(o->reduce, thesis.reduce);
+    EXPECT_EQ(o->route, thesis.route);
+    EXPECT_EQ(o->threads, thesis.threads);
+  }
+  EXPECT_DOUBLE_EQ(thesis.scanner_height, 2);
+  EXPECT_DOUBLE_EQ(thesis.resolution_mrad, 1.25);
+  EXPECT_DOUBLE_EQ(thesis.max_incidence_deg, 87.5);
+  EXPECT_DOUBLE_EQ(thesis.overlap, 0.33);
 }
 
 TEST(ParamDefaultsTest, OutOfRangeValuesNameTheField) {

@@ -267,7 +267,7 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
       WithDerivedLengths(survey, options, *report.mutable_lengths());
   if (!segmentation_options.ok()) return segmentation_options.status();
   absl::StatusOr<std::unique_ptr<GroundSegmentation>> segmentation =
-      GroundSegmentation::Create(&survey, *segmentation_options, staging->ScratchDir());
+      GroundSegmentation::Create(&survey, *segmentation_options, staging->Path("scratch"));
   if (!segmentation.ok()) return segmentation.status();
   // Phase 6's lowest points, the filled grid (a deliverable) and the deviation map live in files
   // and are passed over a block or a band at a time.
