@@ -12,6 +12,7 @@ add_library(scanforge_floorplan STATIC
   range_images.cc
   ray_buckets.cc
   subgrid_voxels.cc
+  voxel_size.cc
 )
 target_link_libraries(scanforge_floorplan PUBLIC scanforge_ground scanforge_survey scanforge_util
   Eigen3::Eigen ${OpenCV_LIBS} absl::status absl::statusor absl::strings

@@ -20,7 +20,9 @@ using VoxelScan = std::pair<uint32_t, uint32_t>;
 // points of scan s in voxel v are dynamic when a ray of another scan t passed through v — t saw
 // through where s saw something —, t measured nothing in v or its 26 neighbours (a static surface
 // that t's rays graze at a shallow angle: t saw it) and t's returns all around the direction of v
-// lie beyond it (a ray past an object's silhouette edge: t saw the object beside it).
+// lie beyond it (a ray past an object's silhouette edge: t saw the object beside it). Each object
+// so found grows into the neighbouring voxels that only its scan has points in and another
+// scan's ray passed.
 class SubgridMotion {
  public:
   // A point of `scan` in full voxel `local` (metres from the frame's corner: the one its ray was

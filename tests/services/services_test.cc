@@ -15,6 +15,7 @@
 #include "scanforge/v1/options.pb.h"
 #include "services/all_services.h"
 #include "services/collision/collision_options.h"
+#include "services/floorplan/adapter/floorplan_job.h"
 #include "services/ground/adapter/ground_job.h"
 #include "services/ingest/ingest.h"
 #include "services/scanplan/adapter/scanplan_job.h"
@@ -104,6 +105,44 @@ TEST(ParamDefaultsTest, GroundParamsAgreeWithGroundJobOptions) {
   EXPECT_DOUBLE_EQ(x.virtual_point_filter.max_slope, thesis.virtual_point_filter.max_slope);
 }
 
+TEST(ParamDefaultsTest, FloorplanParamsAgreeWithFloorplanOptions) {
+  v1::FloorplanParams declared;
+  ASSERT_TRUE(cli::ApplyDeclaredDefaults(declared).ok());
+  absl::StatusOr<FloorplanJobOptions> a = FloorplanOptionsFromParams(declared);
+  absl::StatusOr<FloorplanJobOptions> b = FloorplanOptionsFromParams(v1::FloorplanParams());
+  ASSERT_TRUE(a.ok()) << a.status();
+  ASSERT_TRUE(b.ok()) << b.status();
+  EXPECT_TRUE(a->derive_voxel);
+  EXPECT_TRUE(b->derive_voxel);
+  const FloorplanOptions thesis;
+  for (const FloorplanOptions* o : {&a->plan, &b->plan}) {
+    EXPECT_EQ(o->height_limits, thesis.height_limits);
+    EXPECT_DOUBLE_EQ(o->voxel_size, thesis.voxel_size);
+    EXPECT_DOUBLE_EQ(o->voxel_size, 0.05);          // r_v (thesis §4.3)
+    EXPECT_DOUBLE_EQ(o->structural_fraction, 0.9);  // b_th = 0.9 H
+    EXPECT_DOUBLE_EQ(o->closing_m, 0.20);           // κ
+    EXPECT_DOUBLE_EQ(o->region_fill_m2, 100);       // r_th
+    EXPECT_DOUBLE_EQ(o->empty_fraction, 0.5);       // e_th
+    EXPECT_EQ(o->unknown, UnknownSpace::kStructural);
+    EXPECT_DOUBLE_EQ(o->refine_step_m, thesis.refine_step_m);
+    EXPECT_DOUBLE_EQ(o->snap_factor, thesis.snap_factor);
+    EXPECT_DOUBLE_EQ(o->simplify_tolerance_m, thesis.simplify_tolerance_m);
+    EXPECT_EQ(o->remove_moving, thesis.remove_moving);
+    EXPECT_DOUBLE_EQ(o->moving_guard_voxels, thesis.moving_guard_voxels);
+    EXPECT_EQ(o->range_image_mib, thesis.range_image_mib);
+    EXPECT_EQ(o->subgrid_voxels, thesis.subgrid_voxels);
+    EXPECT_EQ(o->threads, thesis.threads);
+  }
+  v1::FloorplanParams low;
+  low.add_height_limits(0.03);
+  absl::StatusOr<FloorplanJobOptions> refused = FloorplanOptionsFromParams(low);
+  EXPECT_EQ(refused.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(refused.status().message(), ::testing::HasSubstr("height_limits"));
+  v1::FloorplanParams mode;
+  mode.set_unknown("maybe");
+  EXPECT_THAT(FloorplanOptionsFromParams(mode).status().message(), ::testing::HasSubstr("unknown"));
+}
+
 TEST(ParamDefaultsTest, IngestParamsAgreeWithIngestOptions) {
   v1::IngestParams declared;
   ASSERT_TRUE(cli::ApplyDeclaredDefaults(declared).ok());
@@ -141,6 +180,8 @@ TEST(ParamDefaultsTest, CollisionParamsAgreeWithCollisionOptions) {
   v1::CollisionParams bad;
   bad.set_threads(1000);
   EXPECT_THAT(CollisionOptionsFromParams(bad).status().message(), ::testing::HasSubstr("threads"));
+}
+
 // The declared defaults of ScanplanParams are the thesis's (§6.4), as ScanplanOptions has them.
 TEST(ParamDefaultsTest, ScanplanParamsAgreeWithScanplanOptions) {
   v1::ScanplanParams declared;

@@ -12,6 +12,7 @@
 #include "common/store/local_store.h"
 #include "common/store/rocks_database.h"
 #include "common/util/clock.h"
+#include "services/floorplan/voxel_size.h"
 #include "services/ground/adapter/ground_deliverables.h"
 #include "services/ground/adapter/ground_job.h"
 #include "tools/evaluate/ground_quality.h"
@@ -135,9 +136,9 @@ LayerQuality ScoreLayer(const simulate::Warehouse& w, const FloorplanLayer& laye
 }  // namespace
 
 absl::StatusOr<FloorplanQuality> EvaluateFloorplan(const simulate::SurveyOptions& scene,
-                                                   const FloorplanOptions& options,
-                                                   const std::string& work_dir, double raster,
-                                                   const std::string& error_maps) {
+                                                   const FloorplanOptions& requested,
+                                                   const std::string& work_dir, bool derive_voxel,
+                                                   double raster, const std::string& error_maps) {
   std::filesystem::create_directories(work_dir);
   FloorplanQuality quality;
   absl::StatusOr<std::unique_ptr<RocksDatabase>> db =
@@ -150,6 +151,13 @@ absl::StatusOr<FloorplanQuality> EvaluateFloorplan(const simulate::SurveyOptions
   quality.survey = *std::move(survey);
   absl::StatusOr<SurveyReader> reader = SurveyReader::Open(&store, "plan");
   if (!reader.ok()) return reader.status();
+  quality.options = requested;
+  if (derive_voxel) {
+    absl::StatusOr<double> voxel = DeriveVoxelSize(*reader);
+    if (!voxel.ok()) return voxel.status();
+    quality.options.voxel_size = *voxel;
+  }
+  const FloorplanOptions& options = quality.options;
 
   auto start = std::chrono::steady_clock::now();
   absl::StatusOr<GroundJobOptions> ground_options = GroundJobOptionsFromParams({});

@@ -32,6 +32,7 @@ struct LayerQuality {
 
 struct FloorplanQuality {
   std::optional<simulate::SurveyResult> survey;
+  FloorplanOptions options;  // as run
   FloorPlan plan;
   std::vector<LayerQuality> layers;  // one per height limit
   uint64_t moving_labelled = 0;      // points the simulator labels moving
@@ -48,10 +49,11 @@ struct FloorplanQuality {
 // the slab f_g + r_v .. f_g + Δ_h, and the moving-point flags against the labels. With
 // `error_maps` (a path prefix), writes per layer <prefix><layer>_errors.png (black: both
 // occupied, red: only the plan, blue: only the layout) and <prefix><layer>_image.png (P).
+// With derive_voxel, r_v follows the survey's spacing (DeriveVoxelSize) as the job's default does.
 absl::StatusOr<FloorplanQuality> EvaluateFloorplan(const simulate::SurveyOptions& scene,
                                                    const FloorplanOptions& options,
                                                    const std::string& work_dir,
-                                                   double raster = 0.01,
+                                                   bool derive_voxel = true, double raster = 0.01,
                                                    const std::string& error_maps = "");
 
 }  // namespace scanforge

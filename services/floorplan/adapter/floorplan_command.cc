@@ -79,7 +79,7 @@ int RunFloorplanCommand(int argc, char** argv) {
   if (params.survey_id().empty() == files.empty()) {
     return cli::UsageError(kCommand, "give input files or --survey, not both");
   }
-  absl::StatusOr<FloorplanOptions> options = FloorplanOptionsFromParams(params);
+  absl::StatusOr<FloorplanJobOptions> options = FloorplanOptionsFromParams(params);
   if (!options.ok()) return cli::UsageError(kCommand, options.status().message());
 
   absl::StatusOr<cli::LocalStoreSession> session = cli::LocalStoreSession::Open(data_dir);

@@ -13,6 +13,7 @@
 #include "common/raster/scale_bar.h"
 #include "common/util/json.h"
 #include "common/util/output_staging.h"
+#include "services/floorplan/voxel_size.h"
 
 namespace scanforge {
 namespace {
@@ -127,8 +128,11 @@ std::string FloorplanPreviewFile(const std::string& layer) {
   return absl::StrCat("floorplan_", layer, ".png");
 }
 
-absl::StatusOr<FloorplanOptions> FloorplanOptionsFromParams(const v1::FloorplanParams& p) {
-  FloorplanOptions o;
+absl::StatusOr<FloorplanJobOptions> FloorplanOptionsFromParams(const v1::FloorplanParams& p) {
+  FloorplanJobOptions job;
+  FloorplanOptions& o = job.plan;
+  if (p.voxel_size() < 0) return absl::InvalidArgumentError("voxel: 0 (from the spacing) or more");
+  job.derive_voxel = p.voxel_size() == 0;
   if (p.height_limits_size() > 0) {
     o.height_limits.assign(p.height_limits().begin(), p.height_limits().end());
     std::sort(o.height_limits.begin(), o.height_limits.end());
@@ -155,19 +159,27 @@ absl::StatusOr<FloorplanOptions> FloorplanOptionsFromParams(const v1::FloorplanP
   o.simplify_tolerance_m = Or(p.simplify_tolerance(), o.simplify_tolerance_m);
   o.remove_moving = !p.keep_moving();
   o.moving_guard_voxels = Or(p.moving_guard(), o.moving_guard_voxels);
+  o.range_image_mib = p.range_image_mib() != 0 ? p.range_image_mib() : o.range_image_mib;
   o.subgrid_voxels = p.subgrid_voxels() != 0 ? p.subgrid_voxels() : o.subgrid_voxels;
   o.threads = p.threads() != 0 ? p.threads() : o.threads;
   if (o.threads > 256) return absl::InvalidArgumentError("threads: 1 to 256");
   if (absl::Status s = ValidateFloorplanOptions(o); !s.ok()) return s;
-  return o;
+  return job;
 }
 
 absl::StatusOr<v1::FloorplanReport> RunFloorplanJob(const SurveyReader& survey,
                                                     const GroundDeliverables& ground,
-                                                    const FloorplanOptions& options,
+                                                    const FloorplanJobOptions& job,
                                                     const std::string& out_dir,
                                                     const FloorplanMonitor& monitor) {
   const auto start = std::chrono::steady_clock::now();
+  FloorplanOptions options = job.plan;
+  if (job.derive_voxel) {
+    absl::StatusOr<double> voxel = DeriveVoxelSize(survey);
+    if (!voxel.ok()) return voxel.status();
+    options.voxel_size = *voxel;
+    if (absl::Status s = ValidateFloorplanOptions(options); !s.ok()) return s;
+  }
   // f_g finer than the voxels, so (4.1) sees the floor's slope within a column.
   absl::StatusOr<FloorSurface> floor = LoadFloorSurface(ground, options.voxel_size / 2);
   if (!floor.ok()) return floor.status();
@@ -210,6 +222,7 @@ absl::StatusOr<v1::FloorplanReport> RunFloorplanJob(const SurveyReader& survey,
   report.set_ground_job_id(ground.job_id);
   report.set_unknown(UnknownName(options.unknown));
   report.set_voxel_size(plan->frame.size);
+  report.set_voxel_derived(job.derive_voxel);
   report.set_origin_x(plan->frame.min.x());
   report.set_origin_y(plan->frame.min.y());
   report.set_origin_z(plan->frame.min.z());

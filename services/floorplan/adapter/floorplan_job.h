@@ -11,9 +11,17 @@
 
 namespace scanforge {
 
+// What a floor plan job runs with.
+struct FloorplanJobOptions {
+  FloorplanOptions plan;
+  // voxel_size was left 0: the job derives r_v from the survey's spacing (DeriveVoxelSize) and
+  // replaces plan.voxel_size (the thesis's 5 cm until then).
+  bool derive_voxel = false;
+};
+
 // The options from the params, every default as documented there; InvalidArgument names the
 // field.
-absl::StatusOr<FloorplanOptions> FloorplanOptionsFromParams(const v1::FloorplanParams& params);
+absl::StatusOr<FloorplanJobOptions> FloorplanOptionsFromParams(const v1::FloorplanParams& params);
 
 // The deliverables a floor plan job writes, by file name.
 inline constexpr char kFloorplanDxfFile[] = "floorplan.dxf";
@@ -28,7 +36,7 @@ std::string FloorplanPreviewFile(const std::string& layer);
 // `out_dir`: all of them or, on error, none. The report names the files written, in order.
 absl::StatusOr<v1::FloorplanReport> RunFloorplanJob(const SurveyReader& survey,
                                                     const GroundDeliverables& ground,
-                                                    const FloorplanOptions& options,
+                                                    const FloorplanJobOptions& options,
                                                     const std::string& out_dir,
                                                     const FloorplanMonitor& monitor);
 

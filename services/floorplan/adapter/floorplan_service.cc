@@ -13,7 +13,7 @@ absl::Status RunFloorplan(JobContext& context) {
   absl::StatusOr<v1::FloorplanParams> params = context.Params<v1::FloorplanParams>();
   if (!params.ok()) return params.status();
   if (params->survey_id().empty()) return absl::InvalidArgumentError("survey_id: required");
-  absl::StatusOr<FloorplanOptions> options = FloorplanOptionsFromParams(*params);
+  absl::StatusOr<FloorplanJobOptions> options = FloorplanOptionsFromParams(*params);
   if (!options.ok()) return options.status();
   absl::StatusOr<SurveyReader> survey = SurveyReader::Open(&context.store(), params->survey_id());
   if (!survey.ok()) return survey.status();
