@@ -17,4 +17,19 @@ std::string ProgressBar(double fraction, int width) {
 
 std::string CursorUp(int lines) { return lines > 0 ? absl::StrCat("\x1b[", lines, "A") : ""; }
 
+void PhaseProgress::operator()(absl::string_view phase, double fraction,
+                               const std::string& message) {
+  if (tty_) {
+    std::fprintf(stderr, "%s%-20s %s %s", kClearLine, std::string(phase).c_str(),
+                 ProgressBar(fraction, 30).c_str(), message.c_str());
+  } else if (phase != last_phase_) {
+    std::fprintf(stderr, "%s\n", std::string(phase).c_str());
+  }
+  last_phase_ = std::string(phase);
+}
+
+void PhaseProgress::End() const {
+  if (tty_) std::fprintf(stderr, "\n");
+}
+
 }  // namespace scanforge::cli

@@ -190,12 +190,10 @@ absl::Status TraceSubgrid(int index, const RayBuckets& buckets, const HeightGrid
   });
   if (!traced.ok()) return traced;
   if (options.remove_moving) {
-    const uint32_t levels = static_cast<uint32_t>(voxels.levels());
-    const uint32_t cols = static_cast<uint32_t>(voxels.cols());
     auto column_of = [&](uint32_t local, int* i, int* j, int* k) {
-      *k = static_cast<int>(local % levels);
-      *i = voxels.col0() + static_cast<int>(local / levels % cols);
-      *j = voxels.row0() + static_cast<int>(local / levels / cols);
+      voxels.Unpack(local, i, j, k);
+      *i += voxels.col0();
+      *j += voxels.row0();
     };
     const std::vector<VoxelScan> moving = motion.Dynamic(
         voxels,

@@ -39,29 +39,12 @@ std::vector<VoxelScan> SubgridMotion::Dynamic(
   std::vector<VoxelScan> passes = passes_;
   std::sort(passes.begin(), passes.end());
   passes.erase(std::unique(passes.begin(), passes.end()), passes.end());
-  const uint32_t levels = static_cast<uint32_t>(voxels.levels());
-  const uint32_t cols = static_cast<uint32_t>(voxels.cols());
   auto measured_near = [&](uint32_t local, uint32_t scan) {
-    const int k = static_cast<int>(local % levels);
-    const int li = static_cast<int>((local / levels) % cols);
-    const int lj = static_cast<int>(local / levels / cols);
-    for (int dj = -1; dj <= 1; ++dj) {
-      for (int di = -1; di <= 1; ++di) {
-        for (int dk = -1; dk <= 1; ++dk) {
-          const int i = li + di, j = lj + dj, kk = k + dk;
-          if (i < 0 || j < 0 || kk < 0 || i >= voxels.cols() || j >= voxels.rows() ||
-              kk >= voxels.levels()) {
-            continue;
-          }
-          const auto* points = PointsIn(voxels.Local(i, j, kk));
-          if (points == nullptr) continue;
-          for (const ScanPoint& p : *points) {
-            if (p.scan == scan) return true;
-          }
-        }
-      }
-    }
-    return false;
+    return voxels.AnyAround(local, [&](uint32_t near) {
+      const auto* points = PointsIn(near);
+      return points != nullptr && std::any_of(points->begin(), points->end(),
+                                              [&](const ScanPoint& p) { return p.scan == scan; });
+    });
   };
   std::vector<VoxelScan> dynamic;
   for (const auto& [local, through] : passes) {
@@ -86,27 +69,14 @@ std::vector<VoxelScan> SubgridMotion::Dynamic(
   while (!frontier.empty()) {
     const auto [local, scan] = frontier.back();
     frontier.pop_back();
-    const int k = static_cast<int>(local % levels);
-    const int li = static_cast<int>((local / levels) % cols);
-    const int lj = static_cast<int>(local / levels / cols);
-    for (int dj = -1; dj <= 1; ++dj) {
-      for (int di = -1; di <= 1; ++di) {
-        for (int dk = -1; dk <= 1; ++dk) {
-          const int i = li + di, j = lj + dj, kk = k + dk;
-          if (i < 0 || j < 0 || kk < 0 || i >= voxels.cols() || j >= voxels.rows() ||
-              kk >= voxels.levels()) {
-            continue;
-          }
-          const uint32_t next = voxels.Local(i, j, kk);
-          if (!passed_by_other.contains(next) || (*PointsIn(next))[0].scan != scan ||
-              is_floor(next) || !grown.insert(next).second) {
-            continue;
-          }
-          dynamic.emplace_back(next, scan);
-          frontier.emplace_back(next, scan);
-        }
+    voxels.AnyAround(local, [&](uint32_t next) {
+      if (passed_by_other.contains(next) && (*PointsIn(next))[0].scan == scan && !is_floor(next) &&
+          grown.insert(next).second) {
+        dynamic.emplace_back(next, scan);
+        frontier.emplace_back(next, scan);
       }
-    }
+      return false;
+    });
   }
   std::sort(dynamic.begin(), dynamic.end());
   dynamic.erase(std::unique(dynamic.begin(), dynamic.end()), dynamic.end());

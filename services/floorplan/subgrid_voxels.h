@@ -1,6 +1,7 @@
 #ifndef SCANFORGE_SERVICES_FLOORPLAN_SUBGRID_VOXELS_H_
 #define SCANFORGE_SERVICES_FLOORPLAN_SUBGRID_VOXELS_H_
 
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <vector>
@@ -26,6 +27,27 @@ class SubgridVoxels {
   // A voxel's index inside the sub-grid; (li, lj) are the column's offsets from (col0, row0).
   uint32_t Local(int li, int lj, int k) const {
     return (static_cast<uint32_t>(lj) * cols_ + li) * static_cast<uint32_t>(levels_) + k;
+  }
+  // The inverse of Local.
+  void Unpack(uint32_t local, int* li, int* lj, int* k) const {
+    *k = static_cast<int>(local % static_cast<uint32_t>(levels_));
+    *li = static_cast<int>(local / static_cast<uint32_t>(levels_) % static_cast<uint32_t>(cols_));
+    *lj = static_cast<int>(local / static_cast<uint32_t>(levels_) / static_cast<uint32_t>(cols_));
+  }
+  // Calls fn(neighbour) for `local` and each of its 26 neighbours inside the sub-grid; stops
+  // when fn returns true, and says whether it did.
+  template <typename Fn>
+  bool AnyAround(uint32_t local, Fn&& fn) const {
+    int li, lj, k;
+    Unpack(local, &li, &lj, &k);
+    for (int j = std::max(lj - 1, 0); j <= std::min(lj + 1, rows_ - 1); ++j) {
+      for (int i = std::max(li - 1, 0); i <= std::min(li + 1, cols_ - 1); ++i) {
+        for (int kk = std::max(k - 1, 0); kk <= std::min(k + 1, levels_ - 1); ++kk) {
+          if (fn(Local(i, j, kk))) return true;
+        }
+      }
+    }
+    return false;
   }
   bool InSubgrid(int i, int j, int k) const {
     return i >= col0_ && j >= row0_ && k >= 0 && i < col0_ + cols_ && j < row0_ + rows_ &&

@@ -1,8 +1,5 @@
 # Scan planning (thesis ch. 6) as a plain library: a floor plan in, scan stations, their coverage
 # and their deliverables out. No transport of its own.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)
-
 add_library(scanforge_scanplan STATIC
   coverage_map.cc
   coverage_model.cc
@@ -24,7 +21,7 @@ add_library(scanforge_scanplan STATIC
 )
 target_link_libraries(scanforge_scanplan PUBLIC scanforge_raster scanforge_util Eigen3::Eigen
   protobuf::libprotobuf absl::status absl::statusor absl::strings absl::str_format absl::span
-  Threads::Threads PRIVATE PkgConfig::DXFLIB)
+  Threads::Threads scanforge_format_dxf)
 # Visibility sweeps and the gain evaluations are the run time; -O3 vectorises the evaluations'
 # min-and-add loops, whose float sums coverage_state.cc may reorder (into a fixed order).
 target_compile_options(scanforge_scanplan PRIVATE -O3)

@@ -1,12 +1,10 @@
 #include "services/scanplan/stations_writer.h"
 
-#include <dxflib/dl_dxf.h>
-
 #include <cmath>
-#include <memory>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "common/formats/dxf/dxf_drawing.h"
 
 namespace scanforge {
 namespace {
@@ -49,61 +47,15 @@ std::string StationsCsv(const ScanPlan& plan) {
 }
 
 absl::Status WriteStationsDxf(const ScanPlan& plan, const std::string& path) {
-  DL_Dxf dxf;
-  const DL_Codes::version version = DL_Codes::AC1015;
-  std::unique_ptr<DL_WriterA> w(dxf.out(path.c_str(), version));
-  if (w == nullptr) return absl::UnavailableError(absl::StrCat("cannot write ", path));
-  // The sections and tables CAD programs expect before the entities.
-  dxf.writeHeader(*w);
-  w->sectionEnd();
-  w->sectionTables();
-  dxf.writeVPort(*w);
-  w->tableLinetypes(3);
-  dxf.writeLinetype(*w, DL_LinetypeData("BYBLOCK", "BYBLOCK", 0, 0, 0.0));
-  dxf.writeLinetype(*w, DL_LinetypeData("BYLAYER", "BYLAYER", 0, 0, 0.0));
-  dxf.writeLinetype(*w, DL_LinetypeData("CONTINUOUS", "Continuous", 0, 0, 0.0));
-  w->tableEnd();
-  w->tableLayers(2);
-  dxf.writeLayer(*w, DL_LayerData("0", 0),
-                 DL_Attributes("", DL_Codes::black, 100, "CONTINUOUS", 1.0));
-  dxf.writeLayer(*w, DL_LayerData(kStationsLayer, 0),
-                 DL_Attributes("", DL_Codes::red, 100, "CONTINUOUS", 1.0));
-  w->tableEnd();
-  w->tableStyle(1);
-  dxf.writeStyle(*w, DL_StyleData("Standard", 0, 0.0, 1.0, 0.0, 0, 2.5, "txt", ""));
-  w->tableEnd();
-  dxf.writeView(*w);
-  dxf.writeUcs(*w);
-  w->tableAppid(1);
-  dxf.writeAppid(*w, "ACAD");
-  w->tableEnd();
-  dxf.writeDimStyle(*w, 1, 1, 1, 1, 1);
-  dxf.writeBlockRecord(*w);
-  w->tableEnd();
-  w->sectionEnd();
-  w->sectionBlocks();
-  dxf.writeBlock(*w, DL_BlockData("*Model_Space", 0, 0.0, 0.0, 0.0));
-  dxf.writeEndBlock(*w, "*Model_Space");
-  dxf.writeBlock(*w, DL_BlockData("*Paper_Space", 0, 0.0, 0.0, 0.0));
-  dxf.writeEndBlock(*w, "*Paper_Space");
-  w->sectionEnd();
-  w->sectionEntities();
-  const DL_Attributes on_layer(kStationsLayer, 256, -1, "BYLAYER", 1.0);
+  DxfDrawing dxf;
+  dxf.AddLayer(kStationsLayer, 1);  // red
   const double text_height = std::max(0.25, plan.grid.frame.resolution);
   for (size_t k = 0; k < plan.stations.size(); ++k) {
-    const PlannedStation& s = plan.stations[k];
-    dxf.writePoint(*w, DL_PointData(s.x, s.y, 0.0), on_layer);
-    dxf.writeText(*w,
-                  DL_TextData(s.x + 0.2, s.y + 0.2, 0.0, 0.0, 0.0, 0.0, text_height, 1.0, 0, 0, 0,
-                              absl::StrCat(k + 1), "Standard", 0.0),
-                  on_layer);
+    const Eigen::Vector2d at(plan.stations[k].x, plan.stations[k].y);
+    dxf.AddPoint(kStationsLayer, at);
+    dxf.AddText(kStationsLayer, at + Eigen::Vector2d(0.2, 0.2), text_height, absl::StrCat(k + 1));
   }
-  w->sectionEnd();
-  dxf.writeObjects(*w);
-  dxf.writeObjectsEnd(*w);
-  w->dxfEOF();
-  w->close();
-  return absl::OkStatus();
+  return dxf.Write(path);
 }
 
 }  // namespace scanforge

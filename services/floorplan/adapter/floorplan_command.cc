@@ -84,40 +84,27 @@ int RunFloorplanCommand(int argc, char** argv) {
 
   absl::StatusOr<cli::LocalStoreSession> session = cli::LocalStoreSession::Open(data_dir);
   if (!session.ok()) return cli::Fail(kCommand, session.status());
-  std::string survey_id = params.survey_id();
-  if (!files.empty()) {
-    for (const std::string& file : files) ingest.add_paths(file);
-    absl::StatusOr<IngestOutcome> outcome = IngestLocalFiles(*session, ingest);
-    if (!outcome.ok()) return cli::Fail(kCommand, outcome.status());
-    survey_id = outcome->survey.id();
-    std::fprintf(stderr, "survey %s: %llu points\n", survey_id.c_str(),
-                 static_cast<unsigned long long>(outcome->survey.point_count()));
-  }
-  absl::StatusOr<SurveyReader> survey = SurveyReader::Open(session->store.get(), survey_id);
+  absl::StatusOr<std::string> survey_id =
+      CommandSurvey(*session, files, ingest, params.survey_id());
+  if (!survey_id.ok()) return cli::Fail(kCommand, survey_id.status());
+  absl::StatusOr<SurveyReader> survey = SurveyReader::Open(session->store.get(), *survey_id);
   if (!survey.ok()) return cli::Fail(kCommand, survey.status());
 
-  const bool tty = cli::IsTty(stderr);
-  std::string last_phase;
-  auto progress = [&](absl::string_view phase, double fraction, const std::string& message) {
-    if (tty) {
-      std::fprintf(stderr, "%s%-20s %s %s", cli::kClearLine, std::string(phase).c_str(),
-                   cli::ProgressBar(fraction, 30).c_str(), message.c_str());
-    } else if (phase != last_phase) {
-      std::fprintf(stderr, "%s\n", std::string(phase).c_str());
-    }
-    last_phase = std::string(phase);
+  cli::PhaseProgress progress;
+  auto report_progress = [&](absl::string_view phase, double fraction, const std::string& message) {
+    progress(phase, fraction, message);
   };
   absl::StatusOr<GroundDeliverables> ground =
       ground_dir.empty()
           ? ObtainGroundDeliverables(*session->store, *survey,
                                      (std::filesystem::path(out) / "ground").string(),
-                                     GroundMonitor{.progress = progress, .check_stop = {}})
+                                     GroundMonitor{.progress = report_progress, .check_stop = {}})
           : ReadGroundDeliverables(ground_dir);
   if (!ground.ok()) return cli::Fail(kCommand, ground.status());
   absl::StatusOr<v1::FloorplanReport> report = RunFloorplanJob(
       *survey, *ground, *options, out,
-      FloorplanMonitor{.progress = progress, .check_stop = {}, .moving_points = {}});
-  if (tty) std::fprintf(stderr, "\n");
+      FloorplanMonitor{.progress = report_progress, .check_stop = {}, .moving_points = {}});
+  progress.End();
   if (!report.ok()) return cli::Fail(kCommand, report.status());
   PrintReport(out, *report);
   return 0;

@@ -83,20 +83,13 @@ int RunGroundCommand(int argc, char** argv) {
   absl::StatusOr<SurveyReader> survey = SurveyReader::Open(session->store.get(), *survey_id);
   if (!survey.ok()) return cli::Fail(kCommand, survey.status());
 
-  const bool tty = cli::IsTty(stderr);
+  cli::PhaseProgress progress;
   GroundMonitor monitor;
-  std::string last_phase;
   monitor.progress = [&](absl::string_view phase, double fraction, const std::string& message) {
-    if (tty) {
-      std::fprintf(stderr, "%s%-20s %s %s", cli::kClearLine, std::string(phase).c_str(),
-                   cli::ProgressBar(fraction, 30).c_str(), message.c_str());
-    } else if (phase != last_phase) {
-      std::fprintf(stderr, "%s\n", std::string(phase).c_str());
-    }
-    last_phase = std::string(phase);
+    progress(phase, fraction, message);
   };
   absl::StatusOr<v1::GroundReport> report = RunGroundJob(*survey, *options, out, monitor);
-  if (tty) std::fprintf(stderr, "\n");
+  progress.End();
   if (!report.ok()) return cli::Fail(kCommand, report.status());
   PrintReport(out, *report);
   return 0;

@@ -77,20 +77,13 @@ int RunScanplanCommand(int argc, char** argv) {
     input.stations = *std::move(stations);
   }
 
-  const bool tty = cli::IsTty(stderr);
+  cli::PhaseProgress progress;
   PlanMonitor monitor;
-  std::string last_phase;
-  monitor.progress = [&](absl::string_view phase, double, const std::string& message) {
-    if (tty) {
-      std::fprintf(stderr, "%s%-12s %s", cli::kClearLine, std::string(phase).c_str(),
-                   message.c_str());
-    } else if (phase != last_phase) {
-      std::fprintf(stderr, "%s\n", std::string(phase).c_str());
-    }
-    last_phase = std::string(phase);
+  monitor.progress = [&](absl::string_view phase, double fraction, const std::string& message) {
+    progress(phase, fraction, message);
   };
   absl::StatusOr<v1::ScanplanReport> report = RunScanplanJob(input, *options, out, monitor);
-  if (tty) std::fprintf(stderr, "\n");
+  progress.End();
   if (!report.ok()) {
     // A plan or a placement the planner cannot take is bad input, as a bad flag is.
     if (absl::IsInvalidArgument(report.status())) {
