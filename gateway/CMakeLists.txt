@@ -1,9 +1,11 @@
 add_library(scanforge_gateway STATIC
   data_service.cc
+  forwarded_call.cc
   gateway.cc
   gateway_flags.cc
   job_queue.cc
   job_service.cc
+  rpc_forwarder.cc
   store_service.cc
   watch_hub.cc
   worker_roster.cc

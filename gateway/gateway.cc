@@ -81,6 +81,11 @@ absl::StatusOr<std::unique_ptr<Gateway>> Gateway::Start(const GatewayOptions& op
   builder.SetSyncServerOption(grpc::ServerBuilder::SyncServerOption::MIN_POLLERS, 4);
   builder.SetSyncServerOption(grpc::ServerBuilder::SyncServerOption::MAX_POLLERS, 32);
   for (const auto& service : gateway->services_) builder.RegisterService(service.get());
+  if (!options.forwarded_rpc_services.empty()) {
+    gateway->forwarder_ = std::make_unique<RpcForwarder>(options.forwarded_rpc_services,
+                                                         &gateway->queue_->roster(), auth);
+    builder.RegisterCallbackGenericService(gateway->forwarder_.get());
+  }
   gateway->server_ = builder.BuildAndStart();
   if (gateway->server_ == nullptr || gateway->port_ == 0) {
     return absl::UnavailableError(absl::StrCat("cannot listen on ", options.listen));

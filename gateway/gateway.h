@@ -16,6 +16,7 @@
 #include "common/store/local_store.h"
 #include "common/store/rocks_database.h"
 #include "gateway/job_queue.h"
+#include "gateway/rpc_forwarder.h"
 
 namespace scanforge {
 
@@ -34,6 +35,8 @@ struct GatewayOptions {
   // Interactive services of the services hosted in this process (`scanforge serve`), served on
   // the gateway's port on its store and tokens.
   std::vector<RpcServiceFactory> rpc_services;
+  // Interactive services hosted by external workers: their calls are forwarded to them.
+  std::vector<ForwardedRpcService> forwarded_rpc_services;
 };
 
 // The gateway: the RocksDB store, the job queue and the public and internal gRPC services
@@ -63,6 +66,7 @@ class Gateway {
   std::unique_ptr<JobQueue> queue_;
   std::unique_ptr<LocalStore> store_;
   std::vector<std::unique_ptr<grpc::Service>> services_;
+  std::unique_ptr<RpcForwarder> forwarder_;
   std::unique_ptr<grpc::Server> server_;
   int port_ = 0;
   int64_t reaper_interval_ms_ = 200;

@@ -483,12 +483,13 @@ void JobQueue::PromoteDue(int64_t now) {
 
 absl::StatusOr<std::optional<v1::Job>> JobQueue::Lease(absl::string_view worker_id,
                                                        absl::Span<const std::string> kinds,
-                                                       absl::Duration wait) {
+                                                       absl::Duration wait,
+                                                       absl::string_view rpc_address) {
   if (worker_id.empty()) return absl::InvalidArgumentError("worker_id: required");
   if (kinds.empty()) return absl::InvalidArgumentError("kinds: at least one");
   const absl::Time give_up = absl::Now() + std::min(wait, kMaxLeaseWait);
   // The worker counts as live for the whole long poll, however long it waits.
-  if (roster_.BeginLease(worker_id, kinds)) RefreshServed();
+  if (roster_.BeginLease(worker_id, kinds, rpc_address)) RefreshServed();
   absl::Cleanup end_lease = [this, worker_id] { roster_.EndLease(worker_id); };
   absl::MutexLock lock(&mu_);
   while (true) {
@@ -538,7 +539,9 @@ absl::StatusOr<v1::HeartbeatResponse> JobQueue::Heartbeat(const v1::HeartbeatReq
   std::string worker_id = request.worker_id();
   std::string kind;
   absl::StatusOr<v1::HeartbeatResponse> response = ExtendLease(request, &worker_id, &kind);
-  if (!worker_id.empty() && roster_.Touch(worker_id, kind)) RefreshServed();
+  if (!worker_id.empty() && roster_.Touch(worker_id, kind, request.rpc_address())) {
+    RefreshServed();
+  }
   return response;
 }
 

@@ -78,10 +78,12 @@ class JobQueue : public FenceGate {
   absl::StatusOr<v1::Job> Cancel(absl::string_view job_id);
 
   // The best ready job among `kinds` (highest priority, then oldest), waiting up to `wait` for
-  // one. nullopt when none came.
+  // one. nullopt when none came. `rpc_address`: where the worker answers interactive calls
+  // (LeaseRequest.rpc_address; in-process workers have none).
   absl::StatusOr<std::optional<v1::Job>> Lease(absl::string_view worker_id,
                                                absl::Span<const std::string> kinds,
-                                               absl::Duration wait);
+                                               absl::Duration wait,
+                                               absl::string_view rpc_address = {});
   absl::StatusOr<v1::HeartbeatResponse> Heartbeat(const v1::HeartbeatRequest& request);
   absl::Status Complete(const v1::CompleteRequest& request);
   absl::Status Fail(const v1::FailRequest& request);
@@ -102,6 +104,8 @@ class JobQueue : public FenceGate {
   void Shutdown();
 
   size_t active_jobs();
+  // The workers heard from, for the gateway to find where interactive calls go.
+  WorkerRoster& roster() { return roster_; }
 
  private:
   struct LeaseFence {

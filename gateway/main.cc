@@ -25,7 +25,10 @@ int main(int argc, char** argv) {
     spdlog::critical("scanforge-gateway takes no arguments (got '{}')", line.args()[0]);
     return 2;
   }
-  options.queue.known_kinds = scanforge::AllServices().kinds();
+  const scanforge::ServiceRegistry& registry = scanforge::AllServices();
+  options.queue.known_kinds = registry.kinds();
+  // The gateway hosts no service: every interactive one is answered by the workers.
+  options.forwarded_rpc_services = scanforge::ForwardedRpcServicesOf(registry.Hosted({}));
   absl::StatusOr<std::unique_ptr<scanforge::Gateway>> gateway = scanforge::Gateway::Start(options);
   if (!gateway.ok()) {
     spdlog::critical("gateway: {}", gateway.status().ToString());

@@ -4,7 +4,8 @@
 
 namespace scanforge {
 
-bool WorkerRoster::BeginLease(absl::string_view worker_id, absl::Span<const std::string> kinds) {
+bool WorkerRoster::BeginLease(absl::string_view worker_id, absl::Span<const std::string> kinds,
+                              absl::string_view rpc_address) {
   const int64_t now = clock_->NowMs();
   absl::MutexLock lock(&mu_);
   auto [it, added] = workers_.try_emplace(worker_id);
@@ -14,6 +15,7 @@ bool WorkerRoster::BeginLease(absl::string_view worker_id, absl::Span<const std:
     entry.kinds.assign(kinds.begin(), kinds.end());
     changed = true;
   }
+  entry.rpc_address = std::string(rpc_address);
   entry.last_seen_ms = now;
   ++entry.leases_in_flight;
   return changed;
@@ -29,17 +31,19 @@ void WorkerRoster::EndLease(absl::string_view worker_id) {
   it->second.last_seen_ms = now;
 }
 
-bool WorkerRoster::Touch(absl::string_view worker_id, absl::string_view job_kind) {
+bool WorkerRoster::Touch(absl::string_view worker_id, absl::string_view job_kind,
+                         absl::string_view rpc_address) {
   const int64_t now = clock_->NowMs();
   absl::MutexLock lock(&mu_);
   auto it = workers_.find(worker_id);
   if (it == workers_.end()) {
     if (job_kind.empty()) return false;
-    workers_[worker_id] = Entry{{std::string(job_kind)}, now, 0};
+    workers_[worker_id] = Entry{{std::string(job_kind)}, std::string(rpc_address), now, 0};
     return true;
   }
   const bool returning = !Live(it->second, now);
   it->second.last_seen_ms = now;
+  if (!rpc_address.empty()) it->second.rpc_address = std::string(rpc_address);
   return returning;
 }
 
@@ -63,6 +67,20 @@ bool WorkerRoster::Serves(absl::string_view kind) {
     }
   }
   return false;
+}
+
+std::vector<std::string> WorkerRoster::RpcAddresses(absl::Span<const std::string> kinds) {
+  const int64_t now = clock_->NowMs();
+  absl::MutexLock lock(&mu_);
+  std::set<std::string> addresses;
+  for (const auto& [id, entry] : workers_) {
+    if (entry.rpc_address.empty() || !Live(entry, now)) continue;
+    const bool serves = std::any_of(kinds.begin(), kinds.end(), [&](const std::string& kind) {
+      return std::find(entry.kinds.begin(), entry.kinds.end(), kind) != entry.kinds.end();
+    });
+    if (serves) addresses.insert(entry.rpc_address);
+  }
+  return {addresses.begin(), addresses.end()};
 }
 
 void WorkerRoster::Prune() {

@@ -15,8 +15,8 @@ grpc::Status WorkerServiceImpl::Lease(grpc::ServerContext* context, const v1::Le
   absl::Duration wait = absl::Milliseconds(request->wait_ms());
   wait = std::min(wait, absl::FromChrono(context->deadline() - std::chrono::system_clock::now()) -
                             absl::Milliseconds(50));
-  absl::StatusOr<std::optional<v1::Job>> job =
-      queue_->Lease(request->worker_id(), kinds, std::max(wait, absl::ZeroDuration()));
+  absl::StatusOr<std::optional<v1::Job>> job = queue_->Lease(
+      request->worker_id(), kinds, std::max(wait, absl::ZeroDuration()), request->rpc_address());
   if (!job.ok()) return ToGrpcStatus(job.status());
   if (job->has_value() && context->IsCancelled()) {
     // The worker went away during its long poll; hand the job straight back rather than let

@@ -9,6 +9,7 @@ add_executable(unit_tests
   common/blob_store_test.cc
   gateway/job_queue_kinds_test.cc
   gateway/job_queue_test.cc
+  gateway/rpc_forwarder_test.cc
   gateway/worker_roster_test.cc
 )
 target_link_libraries(unit_tests PRIVATE scanforge_gateway GTest::gtest_main)
@@ -20,12 +21,14 @@ target_link_libraries(test_worker PRIVATE scanforge_worker)
 add_executable(integration_tests
   integration/access_integration_test.cc
   integration/cluster.cc
+  integration/collision_integration_test.cc
   integration/ingest_integration_test.cc
   integration/jobs_integration_test.cc
 )
 target_link_libraries(integration_tests PRIVATE scanforge_rpc scanforge_proto scanforge_util
   GTest::gtest_main)
 target_compile_definitions(integration_tests PRIVATE
+  SCANFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   SCANFORGE_CLI_BIN="$<TARGET_FILE:scanforge>"
   SCANFORGE_GATEWAY_BIN="$<TARGET_FILE:scanforge-gateway>"
   SCANFORGE_WORKER_BIN="$<TARGET_FILE:scanforge-worker>"

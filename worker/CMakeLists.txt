@@ -2,6 +2,7 @@
 # hosting the services of a ServiceRegistry.
 add_library(scanforge_worker STATIC
   grpc_job_broker.cc
+  rpc_server.cc
   worker.cc
   worker_main.cc
 )

@@ -21,6 +21,7 @@ absl::StatusOr<std::optional<v1::Job>> GrpcJobBroker::Lease(const std::string& w
   request.set_worker_id(worker_id);
   for (const std::string& kind : kinds) request.add_kinds(kind);
   request.set_wait_ms(static_cast<int32_t>(absl::ToInt64Milliseconds(wait)));
+  request.set_rpc_address(rpc_address_);
   v1::LeaseResponse response;
   absl::Status status = FromGrpcStatus(stub_->Lease(&context, request, &response));
   if (!status.ok()) return status;
@@ -33,8 +34,10 @@ absl::StatusOr<v1::HeartbeatResponse> GrpcJobBroker::Heartbeat(
   grpc::ClientContext context;
   channel_.Prepare(&context);
   context.set_deadline(std::chrono::system_clock::now() + kCallTimeout);
+  v1::HeartbeatRequest announced = request;
+  announced.set_rpc_address(rpc_address_);
   v1::HeartbeatResponse response;
-  absl::Status status = FromGrpcStatus(stub_->Heartbeat(&context, request, &response));
+  absl::Status status = FromGrpcStatus(stub_->Heartbeat(&context, announced, &response));
   if (!status.ok()) return status;
   return response;
 }

@@ -9,11 +9,15 @@
 
 namespace scanforge {
 
-// The broker of a worker on another host: the gateway's WorkerService.
+// The broker of a worker on another host: the gateway's WorkerService. Every lease and heartbeat
+// announces `rpc_address`, where the worker answers its services' interactive calls (empty: it
+// answers none).
 class GrpcJobBroker : public JobBroker {
  public:
-  explicit GrpcJobBroker(GatewayChannel channel)
-      : channel_(std::move(channel)), stub_(v1::WorkerService::NewStub(channel_.channel())) {}
+  explicit GrpcJobBroker(GatewayChannel channel, std::string rpc_address = {})
+      : channel_(std::move(channel)),
+        stub_(v1::WorkerService::NewStub(channel_.channel())),
+        rpc_address_(std::move(rpc_address)) {}
 
   absl::StatusOr<std::optional<v1::Job>> Lease(const std::string& worker_id,
                                                const std::vector<std::string>& kinds,
@@ -25,6 +29,7 @@ class GrpcJobBroker : public JobBroker {
  private:
   GatewayChannel channel_;
   std::unique_ptr<v1::WorkerService::Stub> stub_;
+  const std::string rpc_address_;
 };
 
 }  // namespace scanforge

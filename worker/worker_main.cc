@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <optional>
+
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "common/cli/flag_set.h"
@@ -11,6 +13,7 @@
 #include "common/util/signals.h"
 #include "spdlog/spdlog.h"
 #include "worker/grpc_job_broker.h"
+#include "worker/rpc_server.h"
 #include "worker/worker.h"
 
 namespace scanforge {
@@ -22,6 +25,8 @@ int RunWorkerMain(int argc, char** argv, const ServiceRegistry& registry) {
   int32_t concurrency = 1;
   std::string worker_id;
   std::string health_listen;
+  std::string rpc_listen;
+  std::string rpc_address;
   int64_t heartbeat_ms = 1000;
   int64_t lease_wait_ms = 5000;
   int64_t shutdown_grace_ms = 30'000;
@@ -36,6 +41,13 @@ int RunWorkerMain(int argc, char** argv, const ServiceRegistry& registry) {
   flags.Add("worker_id", &worker_id, "Name in leases and logs (default: host:pid).");
   flags.Add("health_listen", &health_listen,
             "Serve grpc.health.v1 and reflection on this address (e.g. 0.0.0.0:50052).");
+  flags.Add("rpc_listen", &rpc_listen,
+            "Answer the hosted services' interactive calls (e.g. CollisionService), forwarded by "
+            "the gateway, on this address (e.g. 0.0.0.0:50053; reachable from the gateway only: "
+            "the gateway checks the tokens).");
+  flags.Add("rpc_address", &rpc_address,
+            "The address the gateway reaches --rpc_listen at (default: --rpc_listen with its "
+            "port, a wildcard host replaced by this host's name).");
   flags.Add("heartbeat_ms", &heartbeat_ms, "Interval between heartbeats of a running job.");
   flags.Add("lease_wait_ms", &lease_wait_ms, "Long-poll wait of each lease call.");
   flags.Add("shutdown_grace_ms", &shutdown_grace_ms,
@@ -87,8 +99,19 @@ int RunWorkerMain(int argc, char** argv, const ServiceRegistry& registry) {
   options.heartbeat_interval = absl::Milliseconds(heartbeat_ms);
   options.lease_wait = absl::Milliseconds(lease_wait_ms);
 
-  GrpcJobBroker broker(*std::move(broker_channel));
   RemoteStore store(*std::move(store_channel));
+  std::optional<WorkerRpcServer> rpc;
+  if (!rpc_listen.empty()) {
+    absl::StatusOr<WorkerRpcServer> server =
+        StartWorkerRpcServer(rpc_listen, rpc_address, registry.Hosted(services), &store);
+    if (!server.ok()) {
+      spdlog::critical("{}", server.status().ToString());
+      return 2;
+    }
+    rpc = *std::move(server);
+    spdlog::info("interactive calls answered on {}", rpc->address);
+  }
+  GrpcJobBroker broker(*std::move(broker_channel), rpc.has_value() ? rpc->address : "");
   Worker worker(options, &registry, &broker, &store);
   worker.Start();
   spdlog::info("worker {} serving {} with {} slot(s) from {}", options.worker_id,
@@ -97,6 +120,10 @@ int RunWorkerMain(int argc, char** argv, const ServiceRegistry& registry) {
   WaitForTerminationSignal();
   spdlog::info("worker {}: stopping (grace {} ms)", options.worker_id, shutdown_grace_ms);
   worker.Stop(absl::Milliseconds(shutdown_grace_ms));
+  // Calls in flight get the same grace as jobs, then are cancelled.
+  if (rpc.has_value()) {
+    rpc->server->Shutdown(absl::ToChronoTime(absl::Now() + absl::Milliseconds(shutdown_grace_ms)));
+  }
   if (health != nullptr) health->Shutdown();
   return 0;
 }

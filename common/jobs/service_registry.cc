@@ -48,6 +48,18 @@ absl::StatusOr<std::vector<std::string>> ServiceRegistry::KindsOf(
   return kinds;
 }
 
+std::vector<const ServiceDefinition*> ServiceRegistry::Hosted(
+    const std::vector<std::string>& services) const {
+  std::vector<const ServiceDefinition*> hosted;
+  for (const ServiceDefinition& service : services_) {
+    if (services.empty() ||
+        std::find(services.begin(), services.end(), service.name) != services.end()) {
+      hosted.push_back(&service);
+    }
+  }
+  return hosted;
+}
+
 const JobKind* ServiceRegistry::FindKind(const std::string& kind) const {
   for (const ServiceDefinition& service : services_) {
     for (const JobKind& entry : service.kinds) {

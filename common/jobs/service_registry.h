@@ -59,6 +59,10 @@ struct ServiceDefinition {
   // Empty for services with jobs only. `scanforge serve` registers it on its gateway's port for
   // the services its in-process workers host (services/README.md, "Interactive services").
   RpcServiceFactory rpc_service = nullptr;
+  // The full name of the gRPC service rpc_service makes ("scanforge.v1.CollisionService"): a
+  // gateway that does not host the service forwards the calls of its methods to a worker that
+  // does (services/README.md, "Interactive services").
+  std::string rpc_service_name = {};
 };
 
 // The services one binary hosts.
@@ -74,6 +78,9 @@ class ServiceRegistry {
   const JobHandler* Find(const std::string& kind) const;
 
   const std::vector<ServiceDefinition>& services() const { return services_; }
+  // The definitions of `services` (every service when empty), as --services selects them; call
+  // after KindsOf has checked the names.
+  std::vector<const ServiceDefinition*> Hosted(const std::vector<std::string>& services) const;
   std::vector<std::string> service_names() const;
   std::vector<std::string> kinds() const;
 

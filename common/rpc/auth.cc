@@ -83,7 +83,7 @@ absl::StatusOr<Role> TokenTable::Lookup(absl::string_view token) const {
   return entries_[found].role;
 }
 
-absl::Status Authorizer::Check(const grpc::ServerContext* context, Role needed) const {
+absl::Status Authorizer::Check(const grpc::ServerContextBase* context, Role needed) const {
   if (tokens_ == nullptr) return absl::OkStatus();
   const auto& metadata = context->client_metadata();
   auto it = metadata.find("authorization");

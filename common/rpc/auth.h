@@ -46,7 +46,8 @@ class Authorizer {
 
   // UNAUTHENTICATED for a missing or unknown token, PERMISSION_DENIED for a role that may not
   // make the call.
-  absl::Status Check(const grpc::ServerContext* context, Role needed) const;
+  // Any server context: the sync services' and the callback API's (the gateway's forwarder).
+  absl::Status Check(const grpc::ServerContextBase* context, Role needed) const;
 
  private:
   const TokenTable* tokens_;

@@ -93,5 +93,24 @@ TEST_F(WorkerRosterTest, PruneForgetsSilentWorkersOnly) {
   EXPECT_EQ(roster_.ServedKinds(), (std::set<std::string>{"ground", "ingest"}));
 }
 
+TEST_F(WorkerRosterTest, RpcAddressesOfLiveWorkersServingTheKinds) {
+  roster_.BeginLease("a/0", Kinds{"collision", "ground"}, "a:1");
+  roster_.EndLease("a/0");
+  roster_.BeginLease("a/1", Kinds{"collision", "ground"}, "a:1");
+  roster_.EndLease("a/1");
+  roster_.BeginLease("b/0", Kinds{"collision"});  // jobs only: no address
+  roster_.EndLease("b/0");
+  roster_.BeginLease("c/0", Kinds{"ingest"}, "c:1");
+  roster_.EndLease("c/0");
+  EXPECT_EQ(roster_.RpcAddresses(Kinds{"collision"}), Kinds{"a:1"}) << "one per address";
+  EXPECT_EQ(roster_.RpcAddresses(Kinds{"floorplan"}), Kinds{});
+  // A heartbeat of a worker the gateway forgot (it restarted) brings the address back.
+  clock_.Advance(kLivenessMs + 1);
+  roster_.Prune();
+  EXPECT_EQ(roster_.RpcAddresses(Kinds{"collision"}), Kinds{});
+  EXPECT_TRUE(roster_.Touch("a/0", "collision", "a:2"));
+  EXPECT_EQ(roster_.RpcAddresses(Kinds{"collision"}), Kinds{"a:2"});
+}
+
 }  // namespace
 }  // namespace scanforge

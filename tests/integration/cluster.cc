@@ -13,6 +13,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
 #include "common/util/file.h"
+#include "common/util/sha256.h"
 #include "grpc/health/v1/health.grpc.pb.h"
 #include "gtest/gtest.h"
 
@@ -140,6 +141,37 @@ v1::Job Cluster::Submit(const std::string& kind, const std::string& params_json,
   grpc::Status status = Jobs()->Submit(Context().get(), request, &response);
   EXPECT_TRUE(status.ok()) << status.error_message();
   return response.job();
+}
+
+std::string Cluster::Upload(const std::string& name, const std::string& data) {
+  v1::BlobInfo info;
+  auto context = Context();
+  auto writer = Data()->Upload(context.get(), &info);
+  v1::UploadRequest header;
+  header.mutable_header()->set_name(name);
+  header.mutable_header()->set_size_bytes(static_cast<int64_t>(data.size()));
+  header.mutable_header()->set_sha256_hex(Sha256::HexOf(data));
+  writer->Write(header);
+  for (size_t at = 0; at < data.size(); at += 1 << 20) {
+    v1::UploadRequest chunk;
+    chunk.set_chunk(data.substr(at, 1 << 20));
+    writer->Write(chunk);
+  }
+  writer->WritesDone();
+  EXPECT_TRUE(writer->Finish().ok());
+  return info.id();
+}
+
+std::string Cluster::Download(const std::string& blob_id, const std::string& token) {
+  v1::DownloadRequest request;
+  request.set_blob_id(blob_id);
+  auto context = Context(token);
+  auto reader = Data(token)->Download(context.get(), request);
+  std::string data;
+  v1::DownloadChunk chunk;
+  while (reader->Read(&chunk)) data += chunk.data();
+  EXPECT_TRUE(reader->Finish().ok());
+  return data;
 }
 
 bool Cluster::WaitForKind(const std::string& kind, absl::Duration timeout) {

@@ -69,6 +69,10 @@ class Cluster {
   // first lease has announced the kind.
   v1::Job Submit(const std::string& kind, const std::string& params_json = "{}",
                  std::vector<std::string> depends_on = {});
+  // Uploads `data` as blob `name` (in 1 MiB chunks); returns the blob id.
+  std::string Upload(const std::string& name, const std::string& data);
+  // The bytes of blob `blob_id`, read with `token`.
+  std::string Download(const std::string& blob_id, const std::string& token = kOperator);
   // Polls the gateway's health of `kind` (grpc.health.v1 service "scanforge.kind.<kind>") until
   // it is SERVING; false after `timeout`.
   bool WaitForKind(const std::string& kind, absl::Duration timeout = absl::Seconds(30));

@@ -9,7 +9,6 @@
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "common/util/file.h"
-#include "common/util/sha256.h"
 #include "gtest/gtest.h"
 #include "scanforge/v1/ground.pb.h"
 #include "scanforge/v1/ingest.pb.h"
@@ -18,25 +17,6 @@
 
 namespace scanforge {
 namespace {
-
-std::string Upload(Cluster& cluster, const std::string& name, const std::string& data) {
-  v1::BlobInfo info;
-  auto context = cluster.Context();
-  auto writer = cluster.Data()->Upload(context.get(), &info);
-  v1::UploadRequest header;
-  header.mutable_header()->set_name(name);
-  header.mutable_header()->set_size_bytes(static_cast<int64_t>(data.size()));
-  header.mutable_header()->set_sha256_hex(Sha256::HexOf(data));
-  writer->Write(header);
-  for (size_t at = 0; at < data.size(); at += 1 << 20) {
-    v1::UploadRequest chunk;
-    chunk.set_chunk(data.substr(at, 1 << 20));
-    writer->Write(chunk);
-  }
-  writer->WritesDone();
-  EXPECT_TRUE(writer->Finish().ok());
-  return info.id();
-}
 
 v1::Job Ingest(Cluster& cluster, const std::vector<std::string>& blob_ids) {
   v1::IngestParams params;
@@ -50,20 +30,8 @@ v1::Job Ingest(Cluster& cluster, const std::vector<std::string>& blob_ids) {
   return cluster.WaitFor(response.job().id(), IsDone, absl::Seconds(60));
 }
 
-std::string Download(Cluster& cluster, const std::string& blob_id) {
-  v1::DownloadRequest request;
-  request.set_blob_id(blob_id);
-  auto context = cluster.Context(Cluster::kViewer);
-  auto reader = cluster.Data(Cluster::kViewer)->Download(context.get(), request);
-  std::string json;
-  v1::DownloadChunk chunk;
-  while (reader->Read(&chunk)) json += chunk.data();
-  EXPECT_TRUE(reader->Finish().ok());
-  return json;
-}
-
 v1::IngestReport Report(Cluster& cluster, const v1::Job& job) {
-  const std::string json = Download(cluster, job.results(0).blob_id());
+  const std::string json = cluster.Download(job.results(0).blob_id(), Cluster::kViewer);
   v1::IngestReport report;
   EXPECT_TRUE(google::protobuf::util::JsonStringToMessage(json, &report).ok()) << json;
   return report;
@@ -90,7 +58,7 @@ TEST(IngestIntegrationTest, UploadedFilesBecomeASurveyOnceAndAgainTheSame) {
   for (int i = 0; i < 30000; ++i) {
     absl::StrAppend(&xyz, (i % 300) * 0.1, " ", (i / 300) * 0.1, " ", 0.001 * (i % 7), "\n");
   }
-  const std::string blob = Upload(cluster, "floor.xyz", xyz);
+  const std::string blob = cluster.Upload("floor.xyz", xyz);
   v1::Job job = Ingest(cluster, {blob});
   ASSERT_EQ(job.state(), v1::SUCCEEDED) << job.error();
   ASSERT_EQ(job.results_size(), 1);
@@ -114,8 +82,8 @@ TEST(IngestIntegrationTest, ABadFileFailsTheJobWithItsLocationAndStoresNoSurvey)
   Cluster cluster;
   cluster.StartGateway();
   cluster.StartWorker("ingest", {"--services=ingest"}, SCANFORGE_WORKER_BIN);
-  const std::string good = Upload(cluster, "ok.xyz", "1 2 3\n4 5 6\n");
-  const std::string bad = Upload(cluster, "broken.xyz", "1 2 3\n4 five 6\n");
+  const std::string good = cluster.Upload("ok.xyz", "1 2 3\n4 5 6\n");
+  const std::string bad = cluster.Upload("broken.xyz", "1 2 3\n4 five 6\n");
   v1::Job job = Ingest(cluster, {good, bad});
   EXPECT_EQ(job.state(), v1::FAILED);
   EXPECT_EQ(job.attempt(), 1) << "a bad file must not be retried";
@@ -137,7 +105,7 @@ TEST(GroundIntegrationTest, SimulatedSurveyIngestedThenSegmented) {
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   absl::StatusOr<std::string> e57 = ReadFileToString(sim + "/points.e57", "simulated survey");
   ASSERT_TRUE(e57.ok());
-  v1::Job ingest = Ingest(cluster, {Upload(cluster, "points.e57", *e57)});
+  v1::Job ingest = Ingest(cluster, {cluster.Upload("points.e57", *e57)});
   ASSERT_EQ(ingest.state(), v1::SUCCEEDED) << ingest.error();
   const v1::IngestReport ingested = Report(cluster, ingest);
 
@@ -160,7 +128,7 @@ TEST(GroundIntegrationTest, SimulatedSurveyIngestedThenSegmented) {
   }
   EXPECT_FALSE(results.contains("classified.las"));
   v1::GroundReport report;
-  const std::string json = Download(cluster, results["ground.json"]);
+  const std::string json = cluster.Download(results["ground.json"], Cluster::kViewer);
   ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(json, &report).ok()) << json;
   EXPECT_EQ(report.survey_id(), ingested.survey_id());
   EXPECT_EQ(report.survey_points(), ingested.point_count());

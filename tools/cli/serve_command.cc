@@ -63,13 +63,21 @@ int RunServeCommand(int argc, char** argv) {
   absl::StatusOr<std::vector<std::string>> kinds = registry.KindsOf(services);
   if (!kinds.ok()) return UsageError(kCommand, kinds.status().message());
   options.queue.known_kinds = registry.kinds();
-  // The in-process workers' services answer their interactive calls on this port.
+  // The in-process workers' services answer their interactive calls on this port; those of the
+  // other services are forwarded to external workers.
+  std::vector<const ServiceDefinition*> external;
+  const std::vector<const ServiceDefinition*> hosted = registry.Hosted(services);
   for (const ServiceDefinition& service : registry.services()) {
-    const bool hosted = services.empty() ||
-                        std::find(services.begin(), services.end(), service.name) != services.end();
-    if (workers > 0 && hosted && service.rpc_service)
+    const bool in_process =
+        workers > 0 && std::find(hosted.begin(), hosted.end(), &service) != hosted.end();
+    if (!service.rpc_service) continue;
+    if (in_process) {
       options.rpc_services.push_back(service.rpc_service);
+    } else {
+      external.push_back(&service);
+    }
   }
+  options.forwarded_rpc_services = ForwardedRpcServicesOf(external);
   if (options.tokens_file.empty() && !options.insecure_no_auth) {
     absl::StatusOr<ServeTokens> tokens = EnsureServeTokens(options.data_dir);
     if (!tokens.ok()) return Fail(kCommand, tokens.status());

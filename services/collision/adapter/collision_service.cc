@@ -2,7 +2,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/util/scoped_directory.h"
-#include "scanforge/v1/collision.pb.h"
+#include "scanforge/v1/collision.grpc.pb.h"
 #include "services/collision/adapter/collision_command.h"
 #include "services/collision/adapter/collision_job.h"
 #include "services/collision/adapter/collision_rpc.h"
@@ -62,7 +62,8 @@ ServiceDefinition CollisionService() {
       .command = ServiceCommand{.name = "collision",
                                 .summary = "check vehicles along paths against a survey (offline)",
                                 .run = RunCollisionCommand},
-      .rpc_service = MakeCollisionRpcService};
+      .rpc_service = MakeCollisionRpcService,
+      .rpc_service_name = v1::CollisionService::service_full_name()};
 }
 
 }  // namespace scanforge
