@@ -6,3 +6,4 @@ target_link_libraries(jobs_bench PRIVATE
   spdlog::spdlog absl::flags absl::strings absl::str_format absl::synchronization)
 add_subdirectory(gap_fill)
 add_subdirectory(ground)
+add_subdirectory(collision)

@@ -7,7 +7,7 @@ if(NOT fcl_FOUND OR NOT octomap_FOUND)
   message(STATUS "bench/collision skipped: needs libfcl-dev and liboctomap-dev")
   return()
 endif()
-add_executable(collision_bench collision_bench.cc bench_survey.cc fcl_peer.cc gateway_latency.cc)
+add_executable(collision_bench collision_bench.cc bench_path.cc bench_survey.cc fcl_peer.cc gateway_latency.cc)
 target_compile_definitions(collision_bench PRIVATE SCANFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(collision_bench PRIVATE
   scanforge_gateway scanforge_worker scanforge_services scanforge_collision_adapter

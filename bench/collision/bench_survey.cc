@@ -1,6 +1,7 @@
 #include "bench/collision/bench_survey.h"
 
 #include <chrono>
+#include <filesystem>
 
 #include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
@@ -24,8 +25,29 @@ BenchSurvey::~BenchSurvey() {
 }
 
 absl::StatusOr<std::unique_ptr<BenchSurvey>> MakeBenchSurvey(const std::string& dir,
-                                                            double step_mrad, int threads) {
+                                                             double step_mrad, int threads) {
   auto bench = std::make_unique<BenchSurvey>();
+  // Simulated straight into the database, before the gateway opens it: a served store takes
+  // writes from leased jobs only.
+  auto start = std::chrono::steady_clock::now();
+  {
+    std::error_code error;
+    std::filesystem::create_directories(dir, error);
+    absl::StatusOr<std::unique_ptr<RocksDatabase>> db =
+        RocksDatabase::Open(dir + "/db", RocksDatabaseOptions());
+    if (!db.ok()) return db.status();
+    BlobStore blobs(db->get(), Clock::Real());
+    LocalStore store(db->get(), &blobs, nullptr);
+    simulate::SurveyOptions scene = QualityScene(16, 12, step_mrad);
+    scene.stations.spacing = 7;
+    scene.threads = threads;
+    absl::StatusOr<simulate::SurveyResult> simulated =
+        SimulateIntoStore(scene, &store, bench->survey_id);
+    if (!simulated.ok()) return simulated.status();
+    for (const simulate::ScanStats& scan : simulated->scans) bench->points += scan.points;
+  }
+  bench->simulate_seconds = SecondsSince(start);
+
   GatewayOptions options;
   options.listen = "127.0.0.1:0";
   options.data_dir = dir;
@@ -43,16 +65,6 @@ absl::StatusOr<std::unique_ptr<BenchSurvey>> MakeBenchSurvey(const std::string& 
   bench->worker.emplace(worker_options, &AllServices(), bench->broker.get(),
                         bench->gateway->store());
   bench->worker->Start();
-
-  auto start = std::chrono::steady_clock::now();
-  simulate::SurveyOptions scene = QualityScene(16, 12, step_mrad);
-  scene.stations.spacing = 7;
-  scene.threads = threads;
-  absl::StatusOr<simulate::SurveyResult> simulated =
-      SimulateIntoStore(scene, bench->gateway->store(), bench->survey_id);
-  if (!simulated.ok()) return simulated.status();
-  for (const simulate::ScanStats& scan : simulated->scans) bench->points += scan.points;
-  bench->simulate_seconds = SecondsSince(start);
 
   start = std::chrono::steady_clock::now();
   v1::GroundParams params;

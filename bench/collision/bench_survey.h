@@ -29,7 +29,7 @@ struct BenchSurvey {
 // The ground bench's 10M scene (16 x 12 m, 7 m station grid, `step_mrad`) simulated into a
 // gateway in `dir`, then segmented by a ground job.
 absl::StatusOr<std::unique_ptr<BenchSurvey>> MakeBenchSurvey(const std::string& dir,
-                                                            double step_mrad, int threads);
+                                                             double step_mrad, int threads);
 
 }  // namespace scanforge
 

@@ -84,16 +84,16 @@ absl::StatusOr<StreamLatency> StreamClients(const std::string& target,
   for (int c = 0; c < clients; ++c) {
     threads.emplace_back([&, c] {
       auto stub = Stub(target);  // a channel each, as separate plugins would have
-      statuses[c] = RunClient(*stub, setup, poses, c * poses.size() / clients, rate, seconds,
-                              &latencies[c]);
+      statuses[c] =
+          RunClient(*stub, setup, poses, c * poses.size() / clients, rate, seconds, &latencies[c]);
     });
   }
   for (std::thread& thread : threads) thread.join();
   std::vector<double> all;
   for (int c = 0; c < clients; ++c) {
     if (!statuses[c].ok()) {
-      return absl::Status(statuses[c].code(), absl::StrCat("client ", c, ": ",
-                                                           statuses[c].message()));
+      return absl::Status(statuses[c].code(),
+                          absl::StrCat("client ", c, ": ", statuses[c].message()));
     }
     all.insert(all.end(), latencies[c].begin(), latencies[c].end());
   }

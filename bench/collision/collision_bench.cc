@@ -1,0 +1,228 @@
+// Collision benchmark (bench/collision/README.md): a 10 M-point simulated warehouse and a 100 m,
+// 10 k-pose serpentine path through it. Prints ours (µs a pose warm, corridor index build) beside
+// FCL 0.7 boxes on an OctoMap octree of the same points (build, µs a pose, the colliding poses
+// compared), then the CollisionService through the gateway (cold and warm path, streaming
+// clients' latency). Prints figures; asserts nothing about them.
+//
+//   collision_bench [--step_mrad=2.5] [--octree_resolution=0.05] [--clients=5] [--rate=60]
+//                   [--seconds=10] [--bench_dir=DIR]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "absl/flags/flag.h"
+#include "absl/flags/parse.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "bench/collision/bench_path.h"
+#include "bench/collision/bench_survey.h"
+#include "bench/collision/fcl_peer.h"
+#include "bench/collision/gateway_latency.h"
+#include "common/util/file.h"
+#include "services/collision/adapter/collision_service.h"
+#include "services/collision/corridor_sources.h"
+#include "services/collision/exchange_json.h"
+#include "services/collision/path_check.h"
+#include "services/collision/vehicle_loader.h"
+#include "services/ground/adapter/ground_deliverables.h"
+
+ABSL_FLAG(double, step_mrad, 2.5, "Scanner step of the simulated survey (2.5: ~10 M points).");
+ABSL_FLAG(double, octree_resolution, 0.05, "OctoMap leaf size (m) for the FCL peer.");
+ABSL_FLAG(int32_t, clients, 5, "Streaming plugin clients at once.");
+ABSL_FLAG(double, rate, 60, "Poses a second each client sends.");
+ABSL_FLAG(double, seconds, 10, "How long the clients stream.");
+ABSL_FLAG(std::string, bench_dir, "", "Where the gateway's data go (default: a temp dir).");
+
+namespace scanforge {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+bool AnyPartEvent(const PoseResult& result) {
+  for (const CollisionEvent& event : result.events) {
+    if (event.kind != CollisionEvent::Kind::kSafetyZone) return true;
+  }
+  return false;
+}
+
+int Run() {
+  std::string dir = absl::GetFlag(FLAGS_bench_dir);
+  if (dir.empty()) dir = (std::filesystem::temp_directory_path() / "collision_bench").string();
+  std::filesystem::remove_all(dir);
+  auto survey = MakeBenchSurvey(dir + "/data", absl::GetFlag(FLAGS_step_mrad), 2);
+  if (!survey.ok()) {
+    std::fprintf(stderr, "survey: %s\n", survey.status().ToString().c_str());
+    return 1;
+  }
+  std::printf(
+      "scene: 16 x 12 m warehouse, %.1f mrad, %lld points (simulated %.1f s, ground job "
+      "%.1f s)\n",
+      absl::GetFlag(FLAGS_step_mrad), static_cast<long long>((*survey)->points),
+      (*survey)->simulate_seconds, (*survey)->ground_seconds);
+  absl::StatusOr<std::string> vehicle_json = ReadFileToString(
+      absl::StrCat(SCANFORGE_SOURCE_DIR, "/examples/cad_plugin/vehicle.json"), "vehicle.json");
+  if (!vehicle_json.ok()) return 1;
+  absl::StatusOr<SurveyReader> reader =
+      SurveyReader::Open((*survey)->gateway->store(), (*survey)->survey_id);
+  if (!reader.ok()) return 1;
+  absl::StatusOr<std::optional<GroundDeliverables>> ground = FetchLatestGroundDeliverables(
+      *(*survey)->gateway->store(), (*survey)->survey_id, dir + "/ground");
+  if (!ground.ok() || !ground->has_value()) return 1;
+  absl::StatusOr<FloorSurface> floor = LoadFloorSurface(**ground, 0.05);
+  if (!floor.ok()) return 1;
+  // 100 m at 0.01 m: the 10 k poses.
+  const std::string path_json = SerpentinePath(*floor, 100, 0.01);
+  std::printf("path: %s\n", path_json.c_str());
+
+  // Through the gateway first, while the process's corridor cache is still cold.
+  const std::string target = absl::StrCat("127.0.0.1:", (*survey)->gateway->port());
+  v1::CollisionParams params;
+  params.set_survey_id((*survey)->survey_id);
+  params.set_vehicle(*vehicle_json);
+  params.set_path(path_json);
+  int64_t answered = 0;
+  absl::StatusOr<double> cold = TimeCheckPath(target, params, &answered);
+  absl::StatusOr<double> warm = TimeCheckPath(target, params, &answered);
+  if (!cold.ok() || !warm.ok()) {
+    std::fprintf(stderr, "CheckPath through the gateway: %s\n",
+                 (cold.ok() ? warm.status() : cold.status()).ToString().c_str());
+    return 1;
+  }
+  std::printf(
+      "gateway CheckPath, 100 m path, %lld poses (clearances on): cold %.3f s, warm "
+      "%.1f ms\n",
+      static_cast<long long>(answered), *cold, *warm * 1e3);
+
+  absl::StatusOr<VehicleDocument> document = ParseVehicleJson(*vehicle_json);
+  absl::StatusOr<PathDocument> path = ParsePathJson(path_json);
+  if (!document.ok() || !path.ok()) return 1;
+  absl::StatusOr<Vehicle> vehicle = LoadVehicle(*document, MeshLoader(), {});
+  if (!vehicle.ok()) return 1;
+
+  // Streaming plugins over the region of the path, warmed first as a plugin would.
+  v1::CheckPosesSetup setup;
+  *setup.mutable_params() = params;
+  setup.mutable_params()->clear_path();
+  setup.mutable_region()->set_min_x(1);
+  setup.mutable_region()->set_min_y(1);
+  setup.mutable_region()->set_max_x(15);
+  setup.mutable_region()->set_max_y(11);
+  std::vector<v1::FloorPose> floor_poses;
+  PathCheckOptions options;
+  options.check.clearance = false;
+  CorridorCache cache(size_t{1} << 30);
+  SurveyCorridors corridors(&*reader, &*floor, CorridorOptions(), &cache);
+  absl::StatusOr<PathCheck> first = CheckPath(*vehicle, *path, *floor, corridors, options);
+  if (!first.ok()) {
+    std::fprintf(stderr, "CheckPath in the library: %s\n", first.status().ToString().c_str());
+    return 1;
+  }
+  for (const VehiclePose& pose : first->poses) {
+    v1::FloorPose p;
+    p.set_x(pose.position.x());
+    p.set_y(pose.position.y());
+    p.set_heading_rad(std::atan2(pose.rotation(1, 0), pose.rotation(0, 0)));
+    floor_poses.push_back(p);
+  }
+  absl::StatusOr<StreamLatency> streams =
+      StreamClients(target, setup, floor_poses, absl::GetFlag(FLAGS_clients),
+                    absl::GetFlag(FLAGS_rate), absl::GetFlag(FLAGS_seconds));
+  if (!streams.ok()) {
+    std::fprintf(stderr, "streams: %s\n", streams.status().ToString().c_str());
+    return 1;
+  }
+  std::printf(
+      "%d CheckPoses clients x %.0f poses/s x %.0f s: %lld poses, latency p50 %.2f ms, "
+      "p99 %.2f ms, max %.2f ms\n",
+      absl::GetFlag(FLAGS_clients), absl::GetFlag(FLAGS_rate), absl::GetFlag(FLAGS_seconds),
+      static_cast<long long>(streams->poses), streams->p50_ms, streams->p99_ms, streams->max_ms);
+
+  // Ours in the library, one thread: the first run read the tiles and built the corridors.
+  const double poses = static_cast<double>(first->poses.size());
+  std::printf(
+      "ours: %zu poses, corridors %.3f s cold (tiles read, filtered, indexed; %lld "
+      "points)\n",
+      first->poses.size(), first->corridor_seconds, static_cast<long long>(first->corridor_points));
+  for (bool clearance : {false, true}) {
+    options.check.clearance = clearance;
+    double best = 1e9;
+    for (int run = 0; run < 3; ++run) {
+      absl::StatusOr<PathCheck> again = CheckPath(*vehicle, *path, *floor, corridors, options);
+      if (!again.ok()) return 1;
+      best = std::min(best, again->check_seconds);
+    }
+    std::printf("ours warm%s: %.3f us/pose (best of 3, 1 thread)\n",
+                clearance ? " with clearances" : "", best / poses * 1e6);
+  }
+
+  // The same points for both indexes: the environment the whole path can touch.
+  const CorridorBounds whole =
+      SegmentCorridor(first->poses, 0, first->poses.size(), *vehicle, options.check);
+  absl::StatusOr<std::shared_ptr<const CorridorIndex>> environment = corridors.Corridor(whole);
+  if (!environment.ok()) return 1;
+  const std::vector<Eigen::Vector3d>& points = (*environment)->points();
+  auto start = Clock::now();
+  const CorridorIndex rebuilt = CorridorIndex::Build(points, 0.1);
+  const double index_seconds = SecondsSince(start);
+  start = Clock::now();
+  const double resolution = absl::GetFlag(FLAGS_octree_resolution);
+  std::shared_ptr<const octomap::OcTree> octree = BuildOctree(points, resolution);
+  const double octree_seconds = SecondsSince(start);
+  std::printf(
+      "index of %zu environment points: ours %.3f s, octomap::OcTree (%.2f m) %.3f s: "
+      "%.1fx\n",
+      rebuilt.size(), index_seconds, resolution, octree_seconds, octree_seconds / index_seconds);
+
+  FclVehicle fcl(*vehicle, octree);
+  std::vector<bool> fcl_hits(first->poses.size());
+  start = Clock::now();
+  for (size_t i = 0; i < first->poses.size(); ++i) fcl_hits[i] = fcl.Collides(first->poses[i]);
+  const double fcl_seconds = SecondsSince(start);
+  int64_t ours = 0, theirs = 0, only_ours = 0, only_theirs = 0;
+  double farthest = 0;  // of the poses only FCL finds: the nearest point to a part box
+  for (size_t i = 0; i < first->poses.size(); ++i) {
+    const bool hit = AnyPartEvent(first->results[i]);
+    ours += hit;
+    theirs += fcl_hits[i];
+    only_ours += hit && !fcl_hits[i];
+    if (!fcl_hits[i] || hit) continue;
+    ++only_theirs;
+    const VehiclePose& pose = first->poses[i];
+    double nearest = 1e9;
+    const Eigen::Vector3d reach = Eigen::Vector3d::Constant(vehicle->reach + resolution * 2);
+    rebuilt.ForEachInBox(pose.position - reach, pose.position + reach, [&](const auto& p) {
+      const Eigen::Vector3d local = pose.rotation.transpose() * (p - pose.position);
+      for (const VehiclePart& part : vehicle->parts) {
+        nearest = std::min(nearest, part.box.Distance(local));
+      }
+      return true;
+    });
+    farthest = std::max(farthest, nearest);
+  }
+  std::printf("FCL 0.7 box per part on fcl::OcTree: %.3f us/pose (1 thread)\n",
+              fcl_seconds / poses * 1e6);
+  std::printf(
+      "colliding poses (part box or hull): ours %lld, FCL %lld; only ours %lld, only FCL "
+      "%lld (their nearest point at most %.1f mm from a box; voxel diagonal %.1f mm)\n",
+      static_cast<long long>(ours), static_cast<long long>(theirs),
+      static_cast<long long>(only_ours), static_cast<long long>(only_theirs), farthest * 1e3,
+      resolution * std::sqrt(3.0) * 1e3);
+  survey->reset();
+  std::filesystem::remove_all(dir);
+  return 0;
+}
+
+}  // namespace
+}  // namespace scanforge
+
+int main(int argc, char** argv) {
+  absl::ParseCommandLine(argc, argv);
+  return scanforge::Run();
+}
