@@ -7,3 +7,4 @@ target_link_libraries(jobs_bench PRIVATE
 add_subdirectory(gap_fill)
 add_subdirectory(ground)
 add_subdirectory(scanplan)
+add_subdirectory(collision)
