@@ -49,13 +49,19 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 
 add_library(scanforge_survey STATIC
+  survey/cleaning_count.cc
+  survey/cleaning_records.cc
+  survey/cleaning_region.cc
+  survey/moving_voxels.cc
+  survey/point_mask.cc
+  survey/survey_editor.cc
   survey/survey_reader.cc
   survey/survey_writer.cc
   survey/tile_block.cc
   survey/tile_key.cc
 )
 target_link_libraries(scanforge_survey PUBLIC scanforge_store scanforge_proto Eigen3::Eigen
-  absl::flat_hash_map PkgConfig::ZSTD)
+  absl::flat_hash_map absl::flat_hash_set absl::synchronization PkgConfig::ZSTD)
 
 add_library(scanforge_json STATIC util/json.cc util/json_value.cc)
 target_link_libraries(scanforge_json PUBLIC protobuf::libprotobuf absl::status absl::statusor

@@ -12,6 +12,7 @@
 #include "gateway/data_service.h"
 #include "gateway/job_service.h"
 #include "gateway/store_service.h"
+#include "gateway/survey_edit_service.h"
 #include "gateway/worker_service.h"
 #include "spdlog/spdlog.h"
 
@@ -66,6 +67,12 @@ absl::StatusOr<std::unique_ptr<Gateway>> Gateway::Start(const GatewayOptions& op
       std::make_unique<DataServiceImpl>(gateway->blobs_.get(), gateway->store_.get(),
                                         gateway->database_.get(), auth, options.max_upload_bytes));
   gateway->services_.push_back(std::make_unique<StoreServiceImpl>(gateway->store_.get(), auth));
+  gateway->edit_store_ =
+      std::make_unique<LocalStore>(gateway->database_.get(), gateway->blobs_.get(), nullptr);
+  gateway->editor_ = std::make_unique<SurveyEditor>(gateway->edit_store_.get(),
+                                                    options.floor_source, Clock::Real());
+  gateway->services_.push_back(
+      std::make_unique<SurveyEditServiceImpl>(gateway->editor_.get(), auth));
   for (const RpcServiceFactory& make : options.rpc_services) {
     gateway->services_.push_back(make(gateway->store_.get(), auth));
   }

@@ -15,6 +15,7 @@
 #include "common/store/blob_store.h"
 #include "common/store/local_store.h"
 #include "common/store/rocks_database.h"
+#include "common/survey/survey_editor.h"
 #include "gateway/job_queue.h"
 
 namespace scanforge {
@@ -34,6 +35,9 @@ struct GatewayOptions {
   // Interactive services of the services hosted in this process (`scanforge serve`), served on
   // the gateway's port on its store and tokens.
   std::vector<RpcServiceFactory> rpc_services;
+  // Where SurveyEditService takes the floor of relative cleaning records from (the ground
+  // service's results); empty: such records are refused.
+  FloorSource floor_source;
 };
 
 // The gateway: the RocksDB store, the job queue and the public and internal gRPC services
@@ -62,6 +66,9 @@ class Gateway {
   std::unique_ptr<BlobStore> blobs_;
   std::unique_ptr<JobQueue> queue_;
   std::unique_ptr<LocalStore> store_;
+  // The gateway's own writes (survey edits), which no job's lease fences.
+  std::unique_ptr<LocalStore> edit_store_;
+  std::unique_ptr<SurveyEditor> editor_;
   std::vector<std::unique_ptr<grpc::Service>> services_;
   std::unique_ptr<grpc::Server> server_;
   int port_ = 0;

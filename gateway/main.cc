@@ -5,6 +5,7 @@
 #include "common/util/signals.h"
 #include "gateway/gateway_flags.h"
 #include "services/all_services.h"
+#include "services/ground/adapter/ground_floor_source.h"
 #include "spdlog/spdlog.h"
 
 int main(int argc, char** argv) {
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   options.queue.known_kinds = scanforge::AllServices().kinds();
+  options.floor_source = scanforge::GroundFloorSource();
   absl::StatusOr<std::unique_ptr<scanforge::Gateway>> gateway = scanforge::Gateway::Start(options);
   if (!gateway.ok()) {
     spdlog::critical("gateway: {}", gateway.status().ToString());

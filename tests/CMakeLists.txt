@@ -19,9 +19,11 @@ target_link_libraries(test_worker PRIVATE scanforge_worker)
 
 add_executable(integration_tests
   integration/access_integration_test.cc
+  integration/cleaning_integration_test.cc
   integration/cluster.cc
   integration/ingest_integration_test.cc
   integration/jobs_integration_test.cc
+  integration/survey_jobs.cc
 )
 target_link_libraries(integration_tests PRIVATE scanforge_rpc scanforge_proto scanforge_util
   GTest::gtest_main)
@@ -31,7 +33,8 @@ target_compile_definitions(integration_tests PRIVATE
   SCANFORGE_WORKER_BIN="$<TARGET_FILE:scanforge-worker>"
   TEST_WORKER_BIN="$<TARGET_FILE:test_worker>")
 add_dependencies(integration_tests scanforge scanforge-gateway scanforge-worker test_worker)
-gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+gtest_discover_tests(integration_tests TEST_PREFIX integration. DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 120)
 
 add_test(NAME deploy.compose_config
   COMMAND bash ${CMAKE_SOURCE_DIR}/tests/deploy/compose_config_test.sh ${CMAKE_SOURCE_DIR})
@@ -53,7 +56,12 @@ add_subdirectory(services)
 
 add_executable(survey_test survey/survey_test.cc)
 target_link_libraries(survey_test PRIVATE scanforge_survey GTest::gtest_main)
-gtest_discover_tests(survey_test DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(survey_test TEST_PREFIX survey. DISCOVERY_TIMEOUT 60)
+
+# The per-point exclusions (cleaning and moving objects) and the edits that write them.
+add_executable(cleaning_test survey/point_mask_test.cc survey/survey_editor_test.cc)
+target_link_libraries(cleaning_test PRIVATE scanforge_survey GTest::gtest_main)
+gtest_discover_tests(cleaning_test TEST_PREFIX clean. DISCOVERY_TIMEOUT 60)
 
 add_executable(ingest_test ingest/ingest_test.cc)
 target_link_libraries(ingest_test PRIVATE scanforge_ingest GTest::gtest_main)
@@ -69,3 +77,11 @@ add_subdirectory(ground)
 add_subdirectory(floorplan)
 add_subdirectory(collision)
 add_subdirectory(scanplan)
+
+# `scanforge clean` and `scanforge export` of a cleaned survey, offline; the E57 read back by
+# web-e57 (see tests/formats/e57).
+add_test(NAME clean.cli_offline
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/survey/clean_cli_test.sh $<TARGET_FILE:scanforge>
+          ${CMAKE_CURRENT_SOURCE_DIR}/formats/e57/web-e57
+          ${CMAKE_CURRENT_SOURCE_DIR}/formats/e57/validate_with_web_e57.mjs)
+set_tests_properties(clean.cli_offline PROPERTIES TIMEOUT 300)

@@ -5,8 +5,29 @@
 #include "common/survey/tile_block.h"
 
 namespace scanforge {
+namespace {
 
-absl::StatusOr<SurveyReader> SurveyReader::Open(Store* store, absl::string_view survey_id) {
+void AppendPoint(const PointBlock& from, size_t i, PointBlock& to) {
+  to.x.push_back(from.x[i]);
+  to.y.push_back(from.y[i]);
+  to.z.push_back(from.z[i]);
+  if (from.has(kFieldIntensity)) to.intensity.push_back(from.intensity[i]);
+  if (from.has(kFieldColor)) {
+    to.red.push_back(from.red[i]);
+    to.green.push_back(from.green[i]);
+    to.blue.push_back(from.blue[i]);
+  }
+  if (from.has(kFieldRowColumn)) {
+    to.row.push_back(from.row[i]);
+    to.column.push_back(from.column[i]);
+  }
+  if (from.has(kFieldClassification)) to.classification.push_back(from.classification[i]);
+}
+
+}  // namespace
+
+absl::StatusOr<SurveyReader> SurveyReader::Open(Store* store, absl::string_view survey_id,
+                                                const SurveyReadOptions& options) {
   absl::StatusOr<std::optional<std::string>> value = store->Get(Family::kSurveys, survey_id);
   if (!value.ok()) return value.status();
   if (!value->has_value()) return absl::NotFoundError(absl::StrCat("no survey ", survey_id));
@@ -14,7 +35,38 @@ absl::StatusOr<SurveyReader> SurveyReader::Open(Store* store, absl::string_view 
   if (!record.ParseFromString(**value)) {
     return absl::DataLossError(absl::StrCat("survey ", survey_id, ": corrupt record"));
   }
-  return SurveyReader(store, std::move(record));
+  absl::StatusOr<PointMask> mask = PointMask::Load(*store, survey_id);
+  if (!mask.ok()) return mask.status();
+  return SurveyReader(store, std::move(record), *std::move(mask), options);
+}
+
+const PointBlock& SurveyReader::Filter(uint32_t scan, TileCoord tile, const PointBlock& points,
+                                       PointBlock* kept) const {
+  if (options_.keep_cleaned && options_.keep_moving) return points;
+  const double size = record_.tile_size();
+  const Eigen::Vector2d low(tile.tx * size, tile.ty * size);
+  if (!mask_.MayExclude(scan, low, low + Eigen::Vector2d::Constant(size))) return points;
+  auto dropped = [&](size_t i) {
+    switch (mask_.Classify(scan, points.x[i], points.y[i], points.z[i])) {
+      case Exclusion::kNone:
+        return false;
+      case Exclusion::kCleaned:
+        return !options_.keep_cleaned;
+      case Exclusion::kMoving:
+        return !options_.keep_moving;
+    }
+    return false;
+  };
+  size_t first = 0;
+  while (first < points.size() && !dropped(first)) ++first;
+  if (first == points.size()) return points;
+  kept->Reset(points.fields);
+  kept->Reserve(points.size());
+  for (size_t i = 0; i < first; ++i) AppendPoint(points, i, *kept);
+  for (size_t i = first + 1; i < points.size(); ++i) {
+    if (!dropped(i)) AppendPoint(points, i, *kept);
+  }
+  return *kept;
 }
 
 absl::StatusOr<v1::ScanRecord> SurveyReader::Scan(uint32_t index) const {
@@ -65,7 +117,14 @@ absl::Status SurveyReader::ReadRange(const std::string& begin, const std::string
             DecodeTileBlock(value, origin,
                             absl::StrCat("survey ", record_.id(), " tile ", tile.tx, ",", tile.ty,
                                          " block ", parsed->block));
-        visit_status = points.ok() ? visit(parsed->scan, *points) : points.status();
+        if (!points.ok()) {
+          visit_status = points.status();
+          return false;
+        }
+        PointBlock kept;
+        const PointBlock& yielded = Filter(parsed->scan, tile, *points, &kept);
+        // A block cleaned away entirely is not there for the services.
+        if (yielded.size() > 0) visit_status = visit(parsed->scan, yielded);
         return visit_status.ok();
       });
   if (!status.ok()) return status;

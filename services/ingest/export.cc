@@ -14,10 +14,31 @@ Pose FromProto(const v1::Pose& pose) {
   return out;
 }
 
+// Sets the class of every point of `block` (world coordinates) of `scan` from `mask`.
+void Classify(const PointMask& mask, uint32_t scan, PointBlock& block) {
+  if (!block.has(kFieldClassification)) {
+    block.classification.assign(block.size(), kUnclassifiedClass);
+    block.fields |= kFieldClassification;
+  }
+  for (size_t i = 0; i < block.size(); ++i) {
+    switch (mask.Classify(scan, block.x[i], block.y[i], block.z[i])) {
+      case Exclusion::kNone:
+        break;
+      case Exclusion::kCleaned:
+        block.classification[i] = kCleanedClass;
+        break;
+      case Exclusion::kMoving:
+        block.classification[i] = kMovingClass;
+        break;
+    }
+  }
+}
+
 }  // namespace
 
 absl::StatusOr<uint64_t> ExportSurvey(const SurveyReader& survey, PointWriter& writer,
-                                      const std::function<void(double fraction)>& progress) {
+                                      const std::function<void(double fraction)>& progress,
+                                      const ExportOptions& options) {
   const uint64_t total = std::max<uint64_t>(1, survey.record().point_count());
   uint64_t written = 0;
   for (uint32_t index = 0; index < survey.record().scan_count(); ++index) {
@@ -32,7 +53,8 @@ absl::StatusOr<uint64_t> ExportSurvey(const SurveyReader& survey, PointWriter& w
           Eigen::Vector3d(record->origin().x(), record->origin().y(), record->origin().z());
     }
     info.point_count = record->point_count();
-    info.fields = record->fields();
+    info.fields =
+        record->fields() | (options.classify_exclusions ? uint32_t{kFieldClassification} : 0u);
     info.rows = record->rows();
     info.columns = record->columns();
     if (absl::Status s = writer.BeginScan(info); !s.ok()) return s;
@@ -40,6 +62,7 @@ absl::StatusOr<uint64_t> ExportSurvey(const SurveyReader& survey, PointWriter& w
     const Eigen::Quaterniond inverse = info.pose.rotation.normalized().conjugate();
     absl::Status status = survey.ReadScan(index, [&](const PointBlock& world) {
       PointBlock local = world;
+      if (options.classify_exclusions) Classify(survey.mask(), index, local);
       for (size_t i = 0; i < local.size(); ++i) {
         const Eigen::Vector3d p =
             inverse * (Eigen::Vector3d(world.x[i], world.y[i], world.z[i]) - info.pose.translation);

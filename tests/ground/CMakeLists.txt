@@ -16,7 +16,7 @@ gtest_discover_tests(ground_quality_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT
 add_executable(ground_job_test ground_job_test.cc)
 target_link_libraries(ground_job_test PRIVATE scanforge_ground_job scanforge_ground_quality
   ${OpenCV_LIBS} GTest::gtest_main)
-gtest_discover_tests(ground_job_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(ground_job_test TEST_PREFIX ground_job. DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 add_executable(ground_memory_test ground_memory_test.cc)
 target_link_libraries(ground_memory_test PRIVATE GTest::gtest_main)

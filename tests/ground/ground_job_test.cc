@@ -13,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "common/formats/registry.h"
+#include "common/survey/cleaning_records.h"
 #include "common/survey/survey_writer.h"
 #include "common/util/file.h"
 #include "gtest/gtest.h"
@@ -332,6 +333,67 @@ TEST_F(GroundJobTest, NoSeedReachableNamesTheStation) {
   EXPECT_NE(status.message().find("no seed reachable"), std::string::npos) << status;
   EXPECT_NE(status.message().find("station_0"), std::string::npos) << status;
   EXPECT_TRUE(Empty(out));
+}
+
+// A REMOVE cleaning of `id` over the square |x - x0|, |y| <= half, as version `version`.
+void CleanSquare(Store& store, const std::string& id, int64_t version, double x0, double half) {
+  v1::CleaningRecord record;
+  record.set_id(absl::StrCat("c", version));
+  record.set_version(version);
+  for (auto [x, y] : {std::pair{-half, -half}, {half, -half}, {half, half}, {-half, half}}) {
+    v1::Point2* p = record.add_polygon();
+    p->set_x(x0 + x);
+    p->set_y(y);
+  }
+  ASSERT_TRUE(ValidateCleaningRegion(record).ok());
+  const StoreWrite write = CleaningWrite(id, record);
+  ASSERT_TRUE(store.Write(Fence{}, {&write, 1}).ok());
+}
+
+struct LasCount {
+  uint64_t points = 0, ground = 0, in_square = 0;
+};
+
+LasCount CountClassified(const std::string& path) {
+  LasCount count;
+  absl::StatusOr<std::unique_ptr<PointReader>> las = OpenPointReader(path);
+  EXPECT_TRUE(las.ok()) << las.status();
+  if (!las.ok() || !(*las)->NextScan().ok()) return count;
+  PointBlock block;
+  while (true) {
+    absl::StatusOr<size_t> read = (*las)->Read(1 << 16, &block);
+    if (!read.ok() || *read == 0) break;
+    for (size_t i = 0; i < block.size(); ++i) {
+      count.points++;
+      count.ground += block.classification[i] == 2;
+      count.in_square += std::abs(block.x[i] - 2) <= 0.5 && std::abs(block.y[i]) <= 0.5;
+    }
+  }
+  return count;
+}
+
+TEST_F(GroundJobTest, CleanedPointsAreNotPartOfTheGround) {
+  WriteRings("cleaned", {{0, 0, 0}}, true);
+  const std::string before = dir_.path() + "/before";
+  ASSERT_TRUE(RunOn("cleaned", before).ok());
+  const LasCount all = CountClassified(before + "/classified.las");
+  ASSERT_GT(all.in_square, 1000u);
+
+  // A square of floor cleaned away: the ground job reads the survey without it.
+  CleanSquare(*store_, "cleaned", 1, 2, 0.5);
+  const std::string after = dir_.path() + "/after";
+  ASSERT_TRUE(RunOn("cleaned", after).ok());
+  const LasCount cleaned = CountClassified(after + "/classified.las");
+  EXPECT_EQ(cleaned.in_square, 0u);
+  EXPECT_EQ(cleaned.points, all.points - all.in_square);
+  EXPECT_LT(cleaned.ground, all.ground);
+
+  // The floor near the station cleaned away (out to 1.5 m in every direction) leaves no seed.
+  CleanSquare(*store_, "cleaned", 2, 0, 1.5);
+  const std::string none = dir_.path() + "/none";
+  absl::Status status = RunOn("cleaned", none);
+  EXPECT_EQ(status.code(), absl::StatusCode::kFailedPrecondition) << status;
+  EXPECT_NE(status.message().find("no seed reachable"), std::string::npos) << status;
 }
 
 TEST(GroundJobOptionsTest, ParamsDefaultAndValidate) {

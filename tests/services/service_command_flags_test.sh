@@ -7,7 +7,7 @@ bin="$1"
 failed=0
 fail() { echo "FAIL: $*" >&2; failed=1; }
 
-for command in ingest ground floorplan collision scanplan export submit jobs watch fetch cancel health upload serve; do
+for command in ingest ground floorplan collision scanplan export clean submit jobs watch fetch cancel health upload serve; do
   help="$("$bin" "$command" --help)" || fail "$command --help exited $?"
   grep -q "^Usage: scanforge $command" <<<"$help" || fail "$command --help has no usage line"
   if [[ "$command" != serve ]] && grep -q -- "--lease_ms\|--tokens_file\|--sync_writes" <<<"$help"; then

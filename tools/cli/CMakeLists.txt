@@ -4,6 +4,8 @@ add_executable(scanforge
   main.cc
   blob_download.cc
   cancel_command.cc
+  clean_command.cc
+  cleaning_client.cc
   connection.cc
   export_command.cc
   fetch_command.cc

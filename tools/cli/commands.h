@@ -16,6 +16,7 @@ int RunFetchCommand(int argc, char** argv);
 int RunCancelCommand(int argc, char** argv);
 int RunHealthCommand(int argc, char** argv);
 int RunExportCommand(int argc, char** argv);
+int RunCleanCommand(int argc, char** argv);
 
 }  // namespace scanforge::cli
 

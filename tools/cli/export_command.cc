@@ -1,4 +1,5 @@
-// `scanforge export --survey=S --format=e57|las|ply|... --out=FILE`: a stored survey as a file.
+// `scanforge export --survey=S --format=e57|las|ply|... --out=FILE [--classify]`: a stored survey
+// as a file, without its cleaned and moving points or, with --classify, with them classified.
 #include <cstdio>
 
 #include "common/cli/command_errors.h"
@@ -20,14 +21,21 @@ constexpr char kCommand[] = "export";
 int RunExportCommand(int argc, char** argv) {
   std::string out, survey_id, format_name;
   std::string data_dir = kDefaultDataDir;
+  bool classify = false;
   FlagSet flags(
       {.name = "scanforge export",
-       .summary = "writes a stored survey to a point-cloud file (offline).",
-       .usage = "--survey=ID --out=FILE [--format=e57|ptx|las|ply|pcd|xyz] [--data_dir=DIR]",
-       .example = "scanforge export --survey=s0123 --out=survey.las"});
+       .summary = "writes a stored survey to a point-cloud file (offline): the cleaned cloud.",
+       .usage = "--survey=ID --out=FILE [--format=e57|ptx|las|ply|pcd|xyz] [--classify] "
+                "[--data_dir=DIR]",
+       .details = "Points removed by `scanforge clean` and the moving objects a floor plan job "
+                  "found are left out; with --classify (LAS) every point is written, classified: "
+                  "7 cleaned, 22 moving, the others their own class (1 when they have none).",
+       .example = "scanforge export --survey=s0123 --out=cleaned.e57"});
   flags.Add("survey", &survey_id, "Survey to export.");
   flags.Add("out", &out, "File to write.");
   flags.Add("format", &format_name, "e57, ptx, las, ply, pcd or xyz (default: from --out).");
+  flags.Add("classify", &classify,
+            "Keep the cleaned and moving points, classified (LAS only: the format with classes).");
   AddDataDirFlag(flags, &data_dir);
   const ParsedCommandLine line = flags.Parse(argc, argv);
   if (line.done()) return line.exit_code();
@@ -37,20 +45,30 @@ int RunExportCommand(int argc, char** argv) {
   absl::StatusOr<PointFormat> format =
       format_name.empty() ? FormatOfPath(out) : ParseFormat(format_name);
   if (!format.ok()) return UsageError(kCommand, format.status().message());
+  if (classify && *format != PointFormat::kLas) {
+    return UsageError(kCommand, "--classify writes LAS: name a .las --out or --format=las");
+  }
 
   absl::StatusOr<LocalStoreSession> session = LocalStoreSession::Open(data_dir);
   if (!session.ok()) return Fail(kCommand, session.status());
-  absl::StatusOr<SurveyReader> survey = SurveyReader::Open(session->store.get(), survey_id);
+  absl::StatusOr<SurveyReader> survey = SurveyReader::Open(
+      session->store.get(), survey_id, {.keep_cleaned = classify, .keep_moving = classify});
   if (!survey.ok()) return Fail(kCommand, survey.status());
   absl::StatusOr<std::unique_ptr<PointWriter>> writer = OpenPointWriter(out, *format);
   if (!writer.ok()) return Fail(kCommand, writer.status());
   const bool tty = IsTty(stderr);
-  absl::StatusOr<uint64_t> points = ExportSurvey(*survey, **writer, [tty](double fraction) {
-    if (tty) std::fprintf(stderr, "%s%s", kClearLine, ProgressBar(fraction, 30).c_str());
-  });
+  absl::StatusOr<uint64_t> points =
+      ExportSurvey(*survey, **writer,
+                   [tty](double fraction) {
+                     if (tty)
+                       std::fprintf(stderr, "%s%s", kClearLine, ProgressBar(fraction, 30).c_str());
+                   },
+                   {.classify_exclusions = classify});
   if (tty) std::fprintf(stderr, "\n");
   if (!points.ok()) return Fail(kCommand, points.status());
-  std::printf("%s\t%llu points\n", out.c_str(), static_cast<unsigned long long>(*points));
+  const uint64_t left_out = survey->record().point_count() - *points;
+  std::printf("%s\t%llu points\t%llu left out\n", out.c_str(),
+              static_cast<unsigned long long>(*points), static_cast<unsigned long long>(left_out));
   return 0;
 }
 

@@ -39,7 +39,10 @@ std::vector<Command> Commands() {
       commands.push_back({service.command->name, service.command->summary, service.command->run});
     }
   }
-  commands.push_back({"export", "write a stored survey to a point-cloud file (offline)",
+  commands.push_back({"clean", "clean a region of a survey by hand; undo or list cleanings",
+                      scanforge::cli::RunCleanCommand});
+  commands.push_back({"export",
+                      "write a stored survey, less cleaned and moving points, to a file (offline)",
                       scanforge::cli::RunExportCommand});
   commands.push_back({"simulate", "simulate a TLS survey of a warehouse with ground truth",
                       scanforge::simulate::RunSimulateCommand});

@@ -16,6 +16,7 @@
 #include "gateway/gateway_flags.h"
 #include "gateway/local_job_broker.h"
 #include "services/all_services.h"
+#include "services/ground/adapter/ground_floor_source.h"
 #include "spdlog/spdlog.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/serve_tokens.h"
@@ -63,6 +64,7 @@ int RunServeCommand(int argc, char** argv) {
   absl::StatusOr<std::vector<std::string>> kinds = registry.KindsOf(services);
   if (!kinds.ok()) return UsageError(kCommand, kinds.status().message());
   options.queue.known_kinds = registry.kinds();
+  options.floor_source = GroundFloorSource();
   // The in-process workers' services answer their interactive calls on this port.
   for (const ServiceDefinition& service : registry.services()) {
     const bool hosted = services.empty() ||

@@ -1,6 +1,6 @@
 # The ground service: the job over a stored survey (every deliverable into a directory), its
 # job handler and its CLI command.
-add_library(scanforge_ground_job STATIC ground_job.cc ground_deliverables.cc)
+add_library(scanforge_ground_job STATIC ground_job.cc ground_deliverables.cc ground_floor_source.cc)
 target_link_libraries(scanforge_ground_job PUBLIC scanforge_ground scanforge_ground_fill
   scanforge_ground_analysis scanforge_formats scanforge_json scanforge_util absl::time)
 
