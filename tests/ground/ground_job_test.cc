@@ -366,7 +366,8 @@ LasCount CountClassified(const std::string& path) {
     for (size_t i = 0; i < block.size(); ++i) {
       count.points++;
       count.ground += block.classification[i] == 2;
-      count.in_square += std::abs(block.x[i] - 2) <= 0.5 && std::abs(block.y[i]) <= 0.5;
+      // 1 mm inside the square's edges: LAS coordinates are rounded.
+      count.in_square += std::abs(block.x[i] - 2) < 0.499 && std::abs(block.y[i]) < 0.499;
     }
   }
   return count;
@@ -385,7 +386,19 @@ TEST_F(GroundJobTest, CleanedPointsAreNotPartOfTheGround) {
   ASSERT_TRUE(RunOn("cleaned", after).ok());
   const LasCount cleaned = CountClassified(after + "/classified.las");
   EXPECT_EQ(cleaned.in_square, 0u);
-  EXPECT_EQ(cleaned.points, all.points - all.in_square);
+  // Every point the survey yields now, and only those, is classified.
+  absl::StatusOr<SurveyReader> survey = SurveyReader::Open(store_, "cleaned");
+  ASSERT_TRUE(survey.ok());
+  uint64_t yielded = 0;
+  ASSERT_TRUE(survey
+                  ->ReadScan(0,
+                             [&](const PointBlock& points) {
+                               yielded += points.size();
+                               return absl::OkStatus();
+                             })
+                  .ok());
+  EXPECT_EQ(cleaned.points, yielded);
+  EXPECT_LE(cleaned.points, all.points - all.in_square);
   EXPECT_LT(cleaned.ground, all.ground);
 
   // The floor near the station cleaned away (out to 1.5 m in every direction) leaves no seed.

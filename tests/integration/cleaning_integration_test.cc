@@ -36,6 +36,7 @@ v1::Job RunGround(Cluster& cluster, const std::string& survey_id) {
   params.set_skip_classified_las(true);
   v1::SubmitJobRequest request;
   request.set_kind("ground");
+  request.set_survey_id(survey_id);  // files the results under the survey, where edits find them
   request.mutable_params()->PackFrom(params);
   request.set_queue_unserved(true);
   v1::SubmitJobResponse response;

@@ -52,7 +52,8 @@ def main():
             # ServerReflectionRequest{list_services: ""}: field 7, length 0.
             listing = b"".join(reflect(iter([b"\x3a\x00"]), timeout=10))
             for service in (b"scanforge.v1.JobService", b"scanforge.v1.DataService",
-                            b"scanforge.v1.WorkerService", b"grpc.health.v1.Health"):
+                            b"scanforge.v1.WorkerService", b"scanforge.v1.SurveyEditService",
+                            b"grpc.health.v1.Health"):
                 assert service in listing, f"reflection does not list {service!r}"
 
             list_jobs = channel.unary_unary("/scanforge.v1.JobService/List",

@@ -13,7 +13,7 @@ failed=0
 fail() { echo "FAIL: $*" >&2; failed=1; }
 data="--data_dir=$tmp/data"
 
-"$bin" simulate --out="$tmp/sim" --hall=12x10 --station_spacing=6 --step_mrad=10 --format=e57 \
+"$bin" simulate --out="$tmp/sim" --hall=16x12 --station_spacing=6 --step_mrad=10 --format=e57 \
   >/dev/null 2>&1 || { echo "FAIL: simulate" >&2; exit 1; }
 survey="$("$bin" ingest "$data" "$tmp/sim/points.e57" 2>/dev/null)" || { echo "FAIL: ingest" >&2; exit 1; }
 
