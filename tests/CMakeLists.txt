@@ -80,8 +80,8 @@ add_subdirectory(scanplan)
 
 # `scanforge clean` and `scanforge export` of a cleaned survey, offline; the E57 read back by
 # web-e57 (see tests/formats/e57).
-add_test(NAME clean.cli_offline
+add_test(NAME clean.cli_and_export
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/survey/clean_cli_test.sh $<TARGET_FILE:scanforge>
           ${CMAKE_CURRENT_SOURCE_DIR}/formats/e57/web-e57
           ${CMAKE_CURRENT_SOURCE_DIR}/formats/e57/validate_with_web_e57.mjs)
-set_tests_properties(clean.cli_offline PROPERTIES TIMEOUT 300)
+set_tests_properties(clean.cli_and_export PROPERTIES TIMEOUT 300)
