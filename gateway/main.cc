@@ -5,6 +5,7 @@
 #include "common/util/signals.h"
 #include "gateway/gateway_flags.h"
 #include "services/all_services.h"
+#include "services/ground/adapter/ground_floor_source.h"
 #include "spdlog/spdlog.h"
 
 int main(int argc, char** argv) {
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   options.queue.known_kinds = registry.kinds();
   // The gateway hosts no service: every interactive one is answered by the workers.
   options.forwarded_rpc_services = scanforge::ForwardedRpcServicesOf(registry.Hosted({}));
+  options.floor_source = scanforge::GroundFloorSource();
   absl::StatusOr<std::unique_ptr<scanforge::Gateway>> gateway = scanforge::Gateway::Start(options);
   if (!gateway.ok()) {
     spdlog::critical("gateway: {}", gateway.status().ToString());
