@@ -366,6 +366,10 @@ absl::StatusOr<FloorPlan> GenerateFloorPlan(const SurveyReader& survey, const Fl
     Progress(monitor, "ray_tracing", static_cast<double>(index + 1) / subgrids,
              absl::StrCat("sub-grid ", index + 1, " of ", subgrids));
   }
+  for (const auto& [key, scans] : dynamic) {
+    for (uint32_t scan : scans) plan.moving_voxels.emplace_back(key, scan);
+  }
+  std::sort(plan.moving_voxels.begin(), plan.moving_voxels.end());
   plan.voxels_full = rasters.voxels_full;
   plan.voxels_empty = rasters.voxels_empty;
   plan.voxels_unknown = rasters.voxels_unknown;

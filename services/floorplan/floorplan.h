@@ -45,6 +45,9 @@ struct FloorPlan {
   uint64_t ray_records = 0;  // rays × sub-grids crossed
   uint64_t moving_points = 0;
   std::vector<uint64_t> moving_points_per_scan;
+  // Which scans' points are moving in which voxels (VoxelFrame::Key, scan), sorted: the survey's
+  // moving-objects record, so later jobs leave those points out.
+  std::vector<std::pair<uint64_t, uint32_t>> moving_voxels;
   std::vector<FloorplanPhase> phases;
 };
 

@@ -9,6 +9,7 @@
 #include "common/cli/params_flags.h"
 #include "common/cli/standard_flags.h"
 #include "common/cli/terminal.h"
+#include "common/survey/moving_voxels.h"
 #include "services/floorplan/adapter/floorplan_job.h"
 #include "services/ingest/adapter/local_ingest.h"
 
@@ -87,7 +88,8 @@ int RunFloorplanCommand(int argc, char** argv) {
   absl::StatusOr<std::string> survey_id =
       CommandSurvey(*session, files, ingest, params.survey_id());
   if (!survey_id.ok()) return cli::Fail(kCommand, survey_id.status());
-  absl::StatusOr<SurveyReader> survey = SurveyReader::Open(session->store.get(), *survey_id);
+  absl::StatusOr<SurveyReader> survey =
+      SurveyReader::Open(session->store.get(), *survey_id, {.keep_moving = true});
   if (!survey.ok()) return cli::Fail(kCommand, survey.status());
 
   cli::PhaseProgress progress;
@@ -101,12 +103,18 @@ int RunFloorplanCommand(int argc, char** argv) {
                                      GroundMonitor{.progress = report_progress, .check_stop = {}})
           : ReadGroundDeliverables(ground_dir);
   if (!ground.ok()) return cli::Fail(kCommand, ground.status());
-  absl::StatusOr<v1::FloorplanReport> report = RunFloorplanJob(
+  absl::StatusOr<FloorplanJobResult> result = RunFloorplanJob(
       *survey, *ground, *options, out,
       FloorplanMonitor{.progress = report_progress, .check_stop = {}, .moving_points = {}});
   progress.End();
-  if (!report.ok()) return cli::Fail(kCommand, report.status());
-  PrintReport(out, *report);
+  if (!result.ok()) return cli::Fail(kCommand, result.status());
+  // Later offline jobs on this data directory leave the moving points out too.
+  absl::StatusOr<StoreWrite> moving = MovingVoxelsWrite(*survey_id, result->moving);
+  if (!moving.ok()) return cli::Fail(kCommand, moving.status());
+  if (absl::Status s = session->store->Write(Fence{}, {&*moving, 1}); !s.ok()) {
+    return cli::Fail(kCommand, s);
+  }
+  PrintReport(out, result->report);
   return 0;
 }
 

@@ -167,11 +167,11 @@ absl::StatusOr<FloorplanJobOptions> FloorplanOptionsFromParams(const v1::Floorpl
   return job;
 }
 
-absl::StatusOr<v1::FloorplanReport> RunFloorplanJob(const SurveyReader& survey,
-                                                    const GroundDeliverables& ground,
-                                                    const FloorplanJobOptions& job,
-                                                    const std::string& out_dir,
-                                                    const FloorplanMonitor& monitor) {
+absl::StatusOr<FloorplanJobResult> RunFloorplanJob(const SurveyReader& survey,
+                                                   const GroundDeliverables& ground,
+                                                   const FloorplanJobOptions& job,
+                                                   const std::string& out_dir,
+                                                   const FloorplanMonitor& monitor) {
   const auto start = std::chrono::steady_clock::now();
   FloorplanOptions options = job.plan;
   if (job.derive_voxel) {
@@ -217,7 +217,8 @@ absl::StatusOr<v1::FloorplanReport> RunFloorplanJob(const SurveyReader& survey,
   if (!structural.ok()) return structural.status();
   if (absl::Status s = staging->Write(kStructuralPngFile, *structural); !s.ok()) return s;
 
-  v1::FloorplanReport report;
+  FloorplanJobResult result;
+  v1::FloorplanReport& report = result.report;
   report.set_survey_id(survey.record().id());
   report.set_ground_job_id(ground.job_id);
   report.set_unknown(UnknownName(options.unknown));
@@ -271,7 +272,19 @@ absl::StatusOr<v1::FloorplanReport> RunFloorplanJob(const SurveyReader& survey,
     return s;
   }
   if (absl::Status s = staging->Publish(); !s.ok()) return s;
-  return report;
+  v1::MovingVoxels& moving = result.moving;
+  moving.set_origin_x(plan->frame.min.x());
+  moving.set_origin_y(plan->frame.min.y());
+  moving.set_origin_z(plan->frame.min.z());
+  moving.set_voxel_size(plan->frame.size);
+  moving.set_nx(plan->frame.nx);
+  moving.set_ny(plan->frame.ny);
+  moving.set_nz(plan->frame.nz);
+  for (const auto& [key, scan] : plan->moving_voxels) {
+    moving.add_voxel_keys(key);
+    moving.add_scans(scan);
+  }
+  return result;
 }
 
 }  // namespace scanforge

@@ -6,6 +6,7 @@
 #include "absl/status/statusor.h"
 #include "common/survey/survey_reader.h"
 #include "scanforge/v1/floorplan.pb.h"
+#include "scanforge/v1/survey_edit.pb.h"
 #include "services/floorplan/floorplan.h"
 #include "services/ground/adapter/ground_deliverables.h"
 
@@ -32,13 +33,21 @@ inline constexpr char kFloorplanReportFile[] = "floorplan_report.json";
 // floorplan_<layer>.png, e.g. floorplan_H2500.png
 std::string FloorplanPreviewFile(const std::string& layer);
 
-// Draws the floor plan of `survey` over the floor of `ground` and writes the deliverables into
-// `out_dir`: all of them or, on error, none. The report names the files written, in order.
-absl::StatusOr<v1::FloorplanReport> RunFloorplanJob(const SurveyReader& survey,
-                                                    const GroundDeliverables& ground,
-                                                    const FloorplanJobOptions& options,
-                                                    const std::string& out_dir,
-                                                    const FloorplanMonitor& monitor);
+struct FloorplanJobResult {
+  v1::FloorplanReport report;
+  // The survey's new moving-objects record (common/survey/moving_voxels.h), to be committed
+  // with the job.
+  v1::MovingVoxels moving;
+};
+
+// Draws the floor plan of `survey` (read with its moving points: the job finds them again) over
+// the floor of `ground` and writes the deliverables into `out_dir`: all of them or, on error,
+// none. The report names the files written, in order.
+absl::StatusOr<FloorplanJobResult> RunFloorplanJob(const SurveyReader& survey,
+                                                   const GroundDeliverables& ground,
+                                                   const FloorplanJobOptions& options,
+                                                   const std::string& out_dir,
+                                                   const FloorplanMonitor& monitor);
 
 }  // namespace scanforge
 

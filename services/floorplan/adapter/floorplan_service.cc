@@ -1,6 +1,7 @@
 #include "services/floorplan/adapter/floorplan_service.h"
 
 #include "absl/strings/str_cat.h"
+#include "common/survey/moving_voxels.h"
 #include "common/util/scoped_directory.h"
 #include "scanforge/v1/floorplan.pb.h"
 #include "services/floorplan/adapter/floorplan_command.h"
@@ -15,7 +16,9 @@ absl::Status RunFloorplan(JobContext& context) {
   if (params->survey_id().empty()) return absl::InvalidArgumentError("survey_id: required");
   absl::StatusOr<FloorplanJobOptions> options = FloorplanOptionsFromParams(*params);
   if (!options.ok()) return options.status();
-  absl::StatusOr<SurveyReader> survey = SurveyReader::Open(&context.store(), params->survey_id());
+  // With the moving points of the last plan: this job finds them again and replaces the record.
+  absl::StatusOr<SurveyReader> survey =
+      SurveyReader::Open(&context.store(), params->survey_id(), {.keep_moving = true});
   if (!survey.ok()) return survey.status();
 
   absl::StatusOr<ScopedDirectory> spool = ScopedDirectory::CreateTemporary(absl::StrCat(
@@ -35,10 +38,14 @@ absl::Status RunFloorplan(JobContext& context) {
                     .check_stop = check_stop});
   if (!ground.ok()) return ground.status();
   FloorplanMonitor monitor{.progress = progress, .check_stop = check_stop, .moving_points = {}};
-  absl::StatusOr<v1::FloorplanReport> report =
+  absl::StatusOr<FloorplanJobResult> result =
       RunFloorplanJob(*survey, *ground, *options, spool->Path("plan"), monitor);
-  if (!report.ok()) return report.status();
-  for (const std::string& name : report->files()) {
+  if (!result.ok()) return result.status();
+  result->moving.set_job_id(context.job().id());
+  absl::StatusOr<StoreWrite> moving = MovingVoxelsWrite(params->survey_id(), result->moving);
+  if (!moving.ok()) return moving.status();
+  context.AddCommitWrite(*moving);
+  for (const std::string& name : result->report.files()) {
     context.SetProgress("publish", 0, name);
     if (absl::Status s = context.AddResultFile(name, spool->Path("plan/" + name)); !s.ok()) {
       return s;
