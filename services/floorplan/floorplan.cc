@@ -173,19 +173,13 @@ absl::Status TraceSubgrid(int index, const RayBuckets& buckets, const HeightGrid
   }
   const size_t chunk = 1 << 14;
   const size_t chunks = (rays->size() + chunk - 1) / chunk;
-  absl::Mutex mu;
-  const float guard = static_cast<float>(options.moving_guard_voxels);
   absl::Status traced = ParallelFor(chunks, options.threads, [&](size_t c) {
-    std::vector<VoxelScan> passes;
     const size_t end = std::min(rays->size(), (c + 1) * chunk);
     for (size_t r = c * chunk; r < end; ++r) {
       const TracedRay& ray = (*rays)[r];
-      voxels.Trace(buckets.origins()[ray.scan], {ray.x, ray.y, ray.z}, guard, [&](uint32_t local) {
-        if (options.remove_moving) passes.emplace_back(local, ray.scan);
-      });
+      voxels.Trace(buckets.origins()[ray.scan], {ray.x, ray.y, ray.z},
+                   options.saturated_run_voxels);
     }
-    absl::MutexLock lock(&mu);
-    motion.AddPasses(std::move(passes));
     return absl::OkStatus();
   });
   if (!traced.ok()) return traced;
@@ -195,16 +189,29 @@ absl::Status TraceSubgrid(int index, const RayBuckets& buckets, const HeightGrid
       *i += voxels.col0();
       *j += voxels.row0();
     };
+    // The scans that may have seen into this sub-grid: those within moving_witness_range_m.
+    const Eigen::Vector2d lo(voxels.col0() * frame.size, voxels.row0() * frame.size);
+    const Eigen::Vector2d hi = lo + Eigen::Vector2d(voxels.cols(), voxels.rows()) * frame.size;
+    std::vector<uint32_t> witnesses;
+    for (uint32_t scan = 0; scan < buckets.origins().size(); ++scan) {
+      const Eigen::Vector2d o = buckets.origins()[scan].head<2>().cast<double>();
+      if ((o.cwiseMax(lo).cwiseMin(hi) - o).norm() <= options.moving_witness_range_m) {
+        witnesses.push_back(scan);
+      }
+    }
     const std::vector<VoxelScan> moving = motion.Dynamic(
-        voxels,
+        voxels, witnesses,
         [&](uint32_t local) {
           int i, j, k;
           column_of(local, &i, &j, &k);
           return std::abs(frame.CenterZ(k) - floor.at(i, j)) < frame.size;
         },
-        [&](const Eigen::Vector3f& point, uint32_t scan) {
-          // A voxel beyond the point: past the object's own depth in that voxel.
-          return ranges->SawThrough(scan, point.cast<double>() + frame.min, frame.size);
+        [&](const Eigen::Vector3f& point, uint32_t scan, bool strict) {
+          // Strict: returns a voxel beyond the point (past the object's own depth in its voxel)
+          // from rays no farther apart there than a voxel. Loose: any distance beyond, rays up to
+          // two voxels apart.
+          return ranges->SawThrough(scan, point.cast<double>() + frame.min,
+                                    strict ? frame.size : 0.0, (strict ? 1 : 2) * frame.size);
         });
     for (size_t m = 0; m < moving.size();) {
       const uint32_t local = moving[m].first;
@@ -223,14 +230,11 @@ absl::Status TraceSubgrid(int index, const RayBuckets& buckets, const HeightGrid
 // The range images' bin: twice the coarsest scan's step, so that every bin a scan covers holds a
 // return, at least 4 mrad, and coarser still where the survey's scans would not fit in
 // options.range_image_mib.
-double MovingBin(const SurveyReader& survey, const FloorplanOptions& options) {
-  double step = 0;
-  for (uint32_t i = 0; i < survey.record().scan_count(); ++i) {
-    absl::StatusOr<v1::ScanRecord> scan = survey.Scan(i);
-    if (scan.ok()) step = std::max(step, ScanAngularStep(*scan));
-  }
+double MovingBin(const std::vector<double>& steps, uint32_t scan_count,
+                 const FloorplanOptions& options) {
+  const double step = steps.empty() ? 0 : *std::max_element(steps.begin(), steps.end());
   const double budget = options.range_image_mib * 1024.0 * 1024.0;
-  const double scans = std::max<uint32_t>(1, survey.record().scan_count());
+  const double scans = std::max<uint32_t>(1, scan_count);
   const double memory_bin = std::sqrt(scans * 2 * std::numbers::pi * std::numbers::pi * 2 / budget);
   return std::max({2 * step, 0.004, memory_bin});
 }
@@ -344,7 +348,16 @@ absl::StatusOr<FloorPlan> GenerateFloorPlan(const SurveyReader& survey, const Fl
   RayBuckets buckets({.frame = *frame, .side = options.subgrid_voxels}, std::move(relative),
                      scratch_dir);
   std::optional<RangeImages> ranges;
-  if (options.remove_moving) ranges.emplace(*origins, MovingBin(survey, options));
+  if (options.remove_moving) {
+    std::vector<double> steps;
+    for (uint32_t i = 0; i < survey.record().scan_count(); ++i) {
+      absl::StatusOr<v1::ScanRecord> scan = survey.Scan(i);
+      if (!scan.ok()) return scan.status();
+      steps.push_back(ScanAngularStep(*scan));
+    }
+    const double bin = MovingBin(steps, survey.record().scan_count(), options);
+    ranges.emplace(*origins, std::move(steps), bin);
+  }
   if (absl::Status s = CollectRays(survey, *frame, options.threads, buckets,
                                    ranges ? &*ranges : nullptr, plan.points, monitor);
       !s.ok()) {

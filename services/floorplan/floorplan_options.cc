@@ -35,8 +35,11 @@ absl::Status ValidateFloorplanOptions(const FloorplanOptions& o) {
   if (!(o.simplify_tolerance_m >= 0)) {
     return bad("simplify_tolerance", o.simplify_tolerance_m, "m: must be >= 0");
   }
-  if (!(o.moving_guard_voxels >= 1)) return bad("moving_guard", o.moving_guard_voxels, "below 1");
+  if (!(o.moving_witness_range_m > 0)) {
+    return bad("moving_witness_range", o.moving_witness_range_m, "m: must be > 0");
+  }
   if (o.range_image_mib < 16) return bad("range_image_mib", o.range_image_mib, "below 16");
+  if (o.saturated_run_voxels < 0) return bad("saturated_run", o.saturated_run_voxels, "below 0");
   if (o.subgrid_voxels < 16 || o.subgrid_voxels > 4096) {
     return bad("subgrid_voxels", o.subgrid_voxels, "not in [16, 4096]");
   }

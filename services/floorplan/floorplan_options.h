@@ -26,15 +26,18 @@ struct FloorplanOptions {
   double snap_factor = 2.1213203435596424;
   double simplify_tolerance_m = 0.005;  // no simplified polyline leaves the refined one by more
 
-  // Moving objects ([72], assumed removed by the thesis): a point is dynamic when a ray of
-  // another scan passed through its voxel at least moving_guard_voxels voxels before its own end
-  // and that scan measured nothing in the voxel or its 26 neighbours.
+  // Moving objects ([72], assumed removed by the thesis): a point is dynamic when another scan
+  // within moving_witness_range_m saw through it (its range image) and measured nothing in its
+  // voxel or their 26 neighbours (moving_voxels.h).
   bool remove_moving = true;
-  double moving_guard_voxels = 2.0;
+  double moving_witness_range_m = 40;
   // Memory for every scan's range image, which confirms each such pass (RangeImages); their bin
   // grows where the survey's scans would not fit.
   int range_image_mib = 256;
 
+  // A ray stops once it has run through this many voxels in a row that other rays had marked
+  // empty already (SubgridVoxels::Trace); 0 traces every ray to its origin.
+  int saturated_run_voxels = 16;
   int subgrid_voxels = 512;  // sub-grid side in voxels: the ray tracing's unit of memory
   int threads = 2;
 };

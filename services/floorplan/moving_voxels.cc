@@ -14,14 +14,6 @@ void SubgridMotion::AddPoint(uint32_t local, uint32_t scan, const Eigen::Vector3
   points.push_back({scan, point});
 }
 
-void SubgridMotion::AddPasses(std::vector<VoxelScan> passes) {
-  if (passes_.empty()) {
-    passes_ = std::move(passes);
-  } else {
-    passes_.insert(passes_.end(), passes.begin(), passes.end());
-  }
-}
-
 const absl::InlinedVector<SubgridMotion::ScanPoint, 2>* SubgridMotion::PointsIn(
     uint32_t local) const {
   auto it = points_.find(local);
@@ -34,44 +26,43 @@ size_t SubgridMotion::ScansIn(uint32_t local) const {
 }
 
 std::vector<VoxelScan> SubgridMotion::Dynamic(
-    const SubgridVoxels& voxels, absl::FunctionRef<bool(uint32_t)> is_floor,
-    absl::FunctionRef<bool(const Eigen::Vector3f&, uint32_t)> saw_through) const {
-  std::vector<VoxelScan> passes = passes_;
-  std::sort(passes.begin(), passes.end());
-  passes.erase(std::unique(passes.begin(), passes.end()), passes.end());
+    const SubgridVoxels& voxels, absl::Span<const uint32_t> witnesses,
+    absl::FunctionRef<bool(uint32_t)> is_floor,
+    absl::FunctionRef<bool(const Eigen::Vector3f&, uint32_t, bool)> saw_through) const {
   auto measured_near = [&](uint32_t local, uint32_t scan) {
+    // The floor beside a person's feet, which every scan sees, says nothing of the feet.
     return voxels.AnyAround(local, [&](uint32_t near) {
       const auto* points = PointsIn(near);
-      return points != nullptr && std::any_of(points->begin(), points->end(),
-                                              [&](const ScanPoint& p) { return p.scan == scan; });
+      return points != nullptr && !is_floor(near) &&
+             std::any_of(points->begin(), points->end(),
+                         [&](const ScanPoint& p) { return p.scan == scan; });
+    });
+  };
+  auto seen_through = [&](uint32_t local, const ScanPoint& p, bool strict) {
+    return std::any_of(witnesses.begin(), witnesses.end(), [&](uint32_t through) {
+      return through != p.scan && saw_through(p.point, through, strict) &&
+             !measured_near(local, through);
     });
   };
   std::vector<VoxelScan> dynamic;
-  for (const auto& [local, through] : passes) {
-    const auto* points = PointsIn(local);
-    if (points == nullptr || is_floor(local) || measured_near(local, through)) continue;
-    for (const ScanPoint& p : *points) {
-      if (p.scan != through && saw_through(p.point, through)) dynamic.emplace_back(local, p.scan);
+  for (const auto& [local, points] : points_) {
+    if (is_floor(local)) continue;
+    for (const ScanPoint& p : points) {
+      if (seen_through(local, p, true)) dynamic.emplace_back(local, p.scan);
     }
   }
   // Grow each moving object from the voxels confirmed above into the neighbouring ones that only
-  // its scan has points in and that another scan's ray passed: a person's edges, where no range
-  // image bin lies wholly behind them, and the voxels the guard kept near a ray's end.
-  absl::flat_hash_set<uint32_t> passed_by_other;
-  for (const auto& [local, through] : passes) {
-    const auto* points = PointsIn(local);
-    if (points != nullptr && points->size() == 1 && (*points)[0].scan != through) {
-      passed_by_other.insert(local);
-    }
-  }
+  // its scan has points in and the loose test passes: a person's edges.
   absl::flat_hash_set<uint32_t> grown;
   std::vector<VoxelScan> frontier = dynamic;
   while (!frontier.empty()) {
     const auto [local, scan] = frontier.back();
     frontier.pop_back();
     voxels.AnyAround(local, [&](uint32_t next) {
-      if (passed_by_other.contains(next) && (*PointsIn(next))[0].scan == scan && !is_floor(next) &&
-          grown.insert(next).second) {
+      const auto* points = PointsIn(next);
+      if (points != nullptr && points->size() == 1 && (*points)[0].scan == scan &&
+          !is_floor(next) && !grown.contains(next) && seen_through(next, (*points)[0], false)) {
+        grown.insert(next);
         dynamic.emplace_back(next, scan);
         frontier.emplace_back(next, scan);
       }

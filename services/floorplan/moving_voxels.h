@@ -9,6 +9,7 @@
 #include "absl/container/flat_hash_map.h"
 #include "absl/container/inlined_vector.h"
 #include "absl/functional/function_ref.h"
+#include "absl/types/span.h"
 #include "services/floorplan/subgrid_voxels.h"
 
 namespace scanforge {
@@ -17,27 +18,27 @@ namespace scanforge {
 using VoxelScan = std::pair<uint32_t, uint32_t>;
 
 // Moving objects in one sub-grid (what the thesis assumes removed, its reference [72]): the
-// points of scan s in voxel v are dynamic when a ray of another scan t passed through v — t saw
-// through where s saw something —, t measured nothing in v or its 26 neighbours (a static surface
-// that t's rays graze at a shallow angle: t saw it) and t's returns all around the direction of v
-// lie beyond it (a ray past an object's silhouette edge: t saw the object beside it). Each object
-// so found grows into the neighbouring voxels that only its scan has points in and another
-// scan's ray passed.
+// points of scan s in voxel v are dynamic when another scan t saw through them — t's nearest
+// returns all around their direction lie beyond them and its rays there lie no farther apart
+// than a voxel (RangeImages::SawThrough) — and t measured
+// nothing in v or its 26 neighbours (a static surface t grazes at a shallow angle: t saw it).
+// Each object so found grows into the neighbouring voxels that only its scan has points in and
+// that another scan saw through by a looser test (its edges, where no bin lies wholly behind
+// it).
 class SubgridMotion {
  public:
   // A point of `scan` in full voxel `local` (metres from the frame's corner: the one its ray was
-  // traced to); before the tracing.
+  // traced to).
   void AddPoint(uint32_t local, uint32_t scan, const Eigen::Vector3f& point);
-  // Passes recorded by one tracing thread: a ray of `scan` through full voxel `local`.
-  void AddPasses(std::vector<VoxelScan> passes);
 
-  // The dynamic (voxel, scan) pairs, sorted. Voxels where is_floor(local) are never dynamic
-  // (the floor under a person is the floor); a pass of scan t counts for scan s's point p only
-  // where saw_through(p, t) confirms that t measured beyond p all around its direction: a ray
-  // that crossed the voxel above a surface it grazes, or past an object's silhouette, did not.
+  // The dynamic (voxel, scan) pairs, sorted. Voxels where is_floor(local) are never dynamic (the
+  // floor under a person is the floor); `witnesses` are the scans that may have seen through a
+  // point (those near enough to the sub-grid), saw_through(point, scan, strict) asks one, by the
+  // strict test for the seeds of an object and the loose one for its growth.
   std::vector<VoxelScan> Dynamic(
-      const SubgridVoxels& voxels, absl::FunctionRef<bool(uint32_t)> is_floor,
-      absl::FunctionRef<bool(const Eigen::Vector3f&, uint32_t)> saw_through) const;
+      const SubgridVoxels& voxels, absl::Span<const uint32_t> witnesses,
+      absl::FunctionRef<bool(uint32_t)> is_floor,
+      absl::FunctionRef<bool(const Eigen::Vector3f&, uint32_t, bool)> saw_through) const;
 
   // The number of scans with points in `local`.
   size_t ScansIn(uint32_t local) const;
@@ -50,7 +51,6 @@ class SubgridMotion {
   const absl::InlinedVector<ScanPoint, 2>* PointsIn(uint32_t local) const;
 
   absl::flat_hash_map<uint32_t, absl::InlinedVector<ScanPoint, 2>> points_;
-  std::vector<VoxelScan> passes_;
 };
 
 }  // namespace scanforge

@@ -7,8 +7,10 @@
 
 namespace scanforge {
 
-RangeImages::RangeImages(std::vector<Eigen::Vector3d> origins, double bin_rad)
+RangeImages::RangeImages(std::vector<Eigen::Vector3d> origins, std::vector<double> steps,
+                         double bin_rad)
     : origins_(std::move(origins)),
+      steps_(std::move(steps)),
       bin_(bin_rad),
       azimuths_(static_cast<int>(std::ceil(2 * std::numbers::pi / bin_rad))),
       elevations_(static_cast<int>(std::ceil(std::numbers::pi / bin_rad)) + 1),
@@ -36,10 +38,12 @@ void RangeImages::Add(uint32_t scan, const Eigen::Vector3d& point) {
   }
 }
 
-bool RangeImages::SawThrough(uint32_t scan, const Eigen::Vector3d& point, double margin) const {
+bool RangeImages::SawThrough(uint32_t scan, const Eigen::Vector3d& point, double margin,
+                             double max_spacing) const {
   int az, el;
   double range;
   Direction(scan, point, &az, &el, &range);
+  if (steps_[scan] * range > max_spacing) return false;
   for (int de = -1; de <= 1; ++de) {
     const int e = el + de;
     if (e < 0 || e >= elevations_) continue;

@@ -14,15 +14,19 @@ namespace scanforge {
 // object, never with what lies behind it. Add may be called from several threads.
 class RangeImages {
  public:
-  RangeImages(std::vector<Eigen::Vector3d> origins, double bin_rad);
+  // `steps`: each scan's angular step (rad), which bounds what it can vouch for.
+  RangeImages(std::vector<Eigen::Vector3d> origins, std::vector<double> steps, double bin_rad);
 
   double bin_rad() const { return bin_; }
   size_t bytes() const { return ranges_.size() * sizeof(uint16_t); }
 
   void Add(uint32_t scan, const Eigen::Vector3d& point);
   // Whether `scan` measured beyond `point` by at least `margin` metres in every bin within one
-  // of the point's direction: it saw through it. False where it has no return there.
-  bool SawThrough(uint32_t scan, const Eigen::Vector3d& point, double margin) const;
+  // of the point's direction: it saw through it. False where it has no return there, and where
+  // its rays lie farther apart than `max_spacing` at the point's range: an object thinner than
+  // that (a rack's upright, a beam) may fall between them and look seen through.
+  bool SawThrough(uint32_t scan, const Eigen::Vector3d& point, double margin,
+                  double max_spacing) const;
 
  private:
   static constexpr uint16_t kNone = 0xffff;
@@ -35,6 +39,7 @@ class RangeImages {
                  double* range) const;
 
   std::vector<Eigen::Vector3d> origins_;
+  std::vector<double> steps_;
   double bin_;
   int azimuths_, elevations_;
   std::vector<uint16_t> ranges_;  // per scan, row-major by elevation; centimetres

@@ -61,11 +61,11 @@ class SubgridVoxels {
 
   // Marks every voxel of the segment from `origin` to `end` (metres from the frame's minimum
   // corner) that lies in this sub-grid as traversed, except the one `end` lies in (a full voxel
-  // too: it is E should its points turn out to be moving objects). For each full voxel it passes
-  // at least `guard` voxels before its end, calls passed(local).
-  template <typename Passed>
-  void Trace(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, float guard,
-             Passed&& passed);
+  // too: it is E should its points turn out to be moving objects), walking from `end` back to
+  // the origin. With saturated_run > 0 it stops after that many voxels in a row that were marked
+  // already (by the scan's other rays, which all converge on its origin); 0 traces the whole
+  // segment.
+  void Trace(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, int saturated_run);
 
  private:
   static uint64_t Bit(uint32_t local) { return uint64_t{1} << (local & 63); }
@@ -87,52 +87,62 @@ class SubgridVoxels {
   std::vector<uint64_t> traversed_;
 };
 
-template <typename Passed>
-void SubgridVoxels::Trace(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, float guard,
-                          Passed&& passed) {
-  // In voxel units of this sub-grid.
+inline void SubgridVoxels::Trace(const Eigen::Vector3f& origin, const Eigen::Vector3f& end,
+                                 int saturated_run) {
+  // From the end back towards the origin, in voxel units of this sub-grid: p(t) = e + t (o - e).
   const Eigen::Vector3d o(origin.x() / size_ - col0_, origin.y() / size_ - row0_,
                           origin.z() / size_);
   const Eigen::Vector3d e(end.x() / size_ - col0_, end.y() / size_ - row0_, end.z() / size_);
-  const Eigen::Vector3d d = e - o;
+  const Eigen::Vector3d d = o - e;
   const double length = d.norm();
   if (length <= 0) return;
   const Eigen::Vector3d box(cols_, rows_, levels_);
   double t0 = 0, t1 = 1;
   for (int a = 0; a < 3; ++a) {
     if (std::abs(d[a]) < 1e-12) {
-      if (o[a] < 0 || o[a] > box[a]) return;
+      if (e[a] < 0 || e[a] > box[a]) return;
       continue;
     }
-    double lo = -o[a] / d[a], hi = (box[a] - o[a]) / d[a];
+    double lo = -e[a] / d[a], hi = (box[a] - e[a]) / d[a];
     if (lo > hi) std::swap(lo, hi);
     t0 = std::max(t0, lo);
     t1 = std::min(t1, hi);
   }
   if (t0 >= t1) return;
-  const Eigen::Vector3d start = o + d * t0;
-  int v[3], last[3], step[3];
+  const Eigen::Vector3d start = e + d * t0;
+  int v[3], step[3];
   double next[3], delta[3];
   for (int a = 0; a < 3; ++a) {
-    const int hi = static_cast<int>(box[a]) - 1;
-    v[a] = std::clamp(static_cast<int>(std::floor(start[a])), 0, hi);
-    last[a] = static_cast<int>(std::floor(e[a]));  // the end voxel, maybe outside
+    v[a] = std::clamp(static_cast<int>(std::floor(start[a])), 0, static_cast<int>(box[a]) - 1);
     step[a] = d[a] > 0 ? 1 : -1;
     if (std::abs(d[a]) < 1e-12) {
       next[a] = delta[a] = std::numeric_limits<double>::infinity();
     } else {
       delta[a] = 1.0 / std::abs(d[a]);
-      next[a] = ((v[a] + (d[a] > 0)) - o[a]) / d[a];
+      next[a] = ((v[a] + (d[a] > 0)) - e[a]) / d[a];
     }
   }
+  const int end_voxel[3] = {static_cast<int>(std::floor(e[0])), static_cast<int>(std::floor(e[1])),
+                            static_cast<int>(std::floor(e[2]))};
+  int run = 0;  // voxels in a row that other rays had already marked empty
   while (true) {
-    if (v[0] == last[0] && v[1] == last[1] && v[2] == last[2]) return;
-    const uint32_t local = Local(v[0], v[1], v[2]);
     const int axis = next[0] < next[1] ? (next[0] < next[2] ? 0 : 2) : (next[1] < next[2] ? 1 : 2);
-    const double exit = next[axis];
-    Set(traversed_, local);
-    if (full(local) && (1.0 - std::min(exit, 1.0)) * length >= guard) passed(local);
-    if (exit >= t1) return;
+    const bool is_end = v[0] == end_voxel[0] && v[1] == end_voxel[1] && v[2] == end_voxel[2];
+    if (!is_end) {
+      const uint32_t local = Local(v[0], v[1], v[2]);
+      if (full(local)) {
+        Set(traversed_, local);
+        run = 0;
+      } else if (traversed(local)) {
+        // Towards its origin a scan's rays converge: once a ray runs through voxels its
+        // neighbours have all marked already, the rest of its way is marked too.
+        if (saturated_run > 0 && ++run >= saturated_run) return;
+      } else {
+        Set(traversed_, local);
+        run = 0;
+      }
+    }
+    if (next[axis] >= t1) return;
     v[axis] += step[axis];
     next[axis] += delta[axis];
     if (v[axis] < 0 || v[axis] >= static_cast<int>(box[axis])) return;

@@ -128,9 +128,10 @@ TEST(ParamDefaultsTest, FloorplanParamsAgreeWithFloorplanOptions) {
     EXPECT_DOUBLE_EQ(o->snap_factor, thesis.snap_factor);
     EXPECT_DOUBLE_EQ(o->simplify_tolerance_m, thesis.simplify_tolerance_m);
     EXPECT_EQ(o->remove_moving, thesis.remove_moving);
-    EXPECT_DOUBLE_EQ(o->moving_guard_voxels, thesis.moving_guard_voxels);
+    EXPECT_DOUBLE_EQ(o->moving_witness_range_m, thesis.moving_witness_range_m);
     EXPECT_EQ(o->range_image_mib, thesis.range_image_mib);
     EXPECT_EQ(o->subgrid_voxels, thesis.subgrid_voxels);
+    EXPECT_EQ(o->saturated_run_voxels, thesis.saturated_run_voxels);
     EXPECT_EQ(o->threads, thesis.threads);
   }
   v1::FloorplanParams low;

@@ -158,8 +158,12 @@ absl::StatusOr<FloorplanJobOptions> FloorplanOptionsFromParams(const v1::Floorpl
   o.snap_factor = Or(p.snap_factor(), o.snap_factor);
   o.simplify_tolerance_m = Or(p.simplify_tolerance(), o.simplify_tolerance_m);
   o.remove_moving = !p.keep_moving();
-  o.moving_guard_voxels = Or(p.moving_guard(), o.moving_guard_voxels);
+  o.moving_witness_range_m = Or(p.moving_witness_range(), o.moving_witness_range_m);
   o.range_image_mib = p.range_image_mib() != 0 ? p.range_image_mib() : o.range_image_mib;
+  if (p.saturated_run() < -1) return absl::InvalidArgumentError("saturated_run: -1 or more");
+  o.saturated_run_voxels = p.saturated_run() == 0    ? o.saturated_run_voxels
+                           : p.saturated_run() == -1 ? 0
+                                                     : p.saturated_run();
   o.subgrid_voxels = p.subgrid_voxels() != 0 ? p.subgrid_voxels() : o.subgrid_voxels;
   o.threads = p.threads() != 0 ? p.threads() : o.threads;
   if (o.threads > 256) return absl::InvalidArgumentError("threads: 1 to 256");
