@@ -189,18 +189,33 @@ absl::Status TraceSubgrid(int index, const RayBuckets& buckets, const HeightGrid
       *i += voxels.col0();
       *j += voxels.row0();
     };
-    // The scans that may have seen into this sub-grid: those within moving_witness_range_m.
-    const Eigen::Vector2d lo(voxels.col0() * frame.size, voxels.row0() * frame.size);
-    const Eigen::Vector2d hi = lo + Eigen::Vector2d(voxels.cols(), voxels.rows()) * frame.size;
-    std::vector<uint32_t> witnesses;
-    for (uint32_t scan = 0; scan < buckets.origins().size(); ++scan) {
-      const Eigen::Vector2d o = buckets.origins()[scan].head<2>().cast<double>();
-      if ((o.cwiseMax(lo).cwiseMin(hi) - o).norm() <= options.moving_witness_range_m) {
-        witnesses.push_back(scan);
+    // Who may have seen through a place: the options.moving_witnesses stations nearest to it
+    // within moving_witness_range_m, per block of 32 × 32 columns.
+    constexpr int kBlock = 32;
+    const int blocks_x = (voxels.cols() + kBlock - 1) / kBlock;
+    const int blocks_y = (voxels.rows() + kBlock - 1) / kBlock;
+    std::vector<std::vector<uint32_t>> witnesses(static_cast<size_t>(blocks_x) * blocks_y);
+    for (int by = 0; by < blocks_y; ++by) {
+      for (int bx = 0; bx < blocks_x; ++bx) {
+        const Eigen::Vector2d centre((voxels.col0() + (bx + 0.5) * kBlock) * frame.size,
+                                     (voxels.row0() + (by + 0.5) * kBlock) * frame.size);
+        std::vector<std::pair<double, uint32_t>> near;
+        for (uint32_t scan = 0; scan < buckets.origins().size(); ++scan) {
+          const double d = (buckets.origins()[scan].head<2>().cast<double>() - centre).norm();
+          if (d <= options.moving_witness_range_m) near.emplace_back(d, scan);
+        }
+        std::sort(near.begin(), near.end());
+        near.resize(std::min<size_t>(near.size(), options.moving_witnesses));
+        for (const auto& [d, scan] : near) witnesses[by * blocks_x + bx].push_back(scan);
       }
     }
     const std::vector<VoxelScan> moving = motion.Dynamic(
-        voxels, witnesses,
+        voxels,
+        [&](uint32_t local) -> absl::Span<const uint32_t> {
+          int li, lj, k;
+          voxels.Unpack(local, &li, &lj, &k);
+          return witnesses[(lj / kBlock) * blocks_x + li / kBlock];
+        },
         [&](uint32_t local) {
           int i, j, k;
           column_of(local, &i, &j, &k);

@@ -26,11 +26,12 @@ struct FloorplanOptions {
   double snap_factor = 2.1213203435596424;
   double simplify_tolerance_m = 0.005;  // no simplified polyline leaves the refined one by more
 
-  // Moving objects ([72], assumed removed by the thesis): a point is dynamic when another scan
-  // within moving_witness_range_m saw through it (its range image) and measured nothing in its
-  // voxel or their 26 neighbours (moving_voxels.h).
+  // Moving objects ([72], assumed removed by the thesis): a point is dynamic when one of the
+  // moving_witnesses stations nearest to it (within moving_witness_range_m) saw through it (its
+  // range image) and measured nothing in its voxel or their 26 neighbours (moving_voxels.h).
   bool remove_moving = true;
   double moving_witness_range_m = 40;
+  int moving_witnesses = 6;  // the nearest stations asked about each place
   // Memory for every scan's range image, which confirms each such pass (RangeImages); their bin
   // grows where the survey's scans would not fit.
   int range_image_mib = 256;

@@ -26,7 +26,7 @@ size_t SubgridMotion::ScansIn(uint32_t local) const {
 }
 
 std::vector<VoxelScan> SubgridMotion::Dynamic(
-    const SubgridVoxels& voxels, absl::Span<const uint32_t> witnesses,
+    const SubgridVoxels& voxels, absl::FunctionRef<absl::Span<const uint32_t>(uint32_t)> witnesses,
     absl::FunctionRef<bool(uint32_t)> is_floor,
     absl::FunctionRef<bool(const Eigen::Vector3f&, uint32_t, bool)> saw_through) const {
   auto measured_near = [&](uint32_t local, uint32_t scan) {
@@ -39,17 +39,16 @@ std::vector<VoxelScan> SubgridMotion::Dynamic(
     });
   };
   auto seen_through = [&](uint32_t local, const ScanPoint& p, bool strict) {
-    return std::any_of(witnesses.begin(), witnesses.end(), [&](uint32_t through) {
+    const absl::Span<const uint32_t> near = witnesses(local);
+    return std::any_of(near.begin(), near.end(), [&](uint32_t through) {
       return through != p.scan && saw_through(p.point, through, strict) &&
              !measured_near(local, through);
     });
   };
   std::vector<VoxelScan> dynamic;
   for (const auto& [local, points] : points_) {
-    if (is_floor(local)) continue;
-    for (const ScanPoint& p : points) {
-      if (seen_through(local, p, true)) dynamic.emplace_back(local, p.scan);
-    }
+    if (points.size() != 1 || is_floor(local)) continue;
+    if (seen_through(local, points[0], true)) dynamic.emplace_back(local, points[0].scan);
   }
   // Grow each moving object from the voxels confirmed above into the neighbouring ones that only
   // its scan has points in and the loose test passes: a person's edges.

@@ -32,11 +32,13 @@ class SubgridMotion {
   void AddPoint(uint32_t local, uint32_t scan, const Eigen::Vector3f& point);
 
   // The dynamic (voxel, scan) pairs, sorted. Voxels where is_floor(local) are never dynamic (the
-  // floor under a person is the floor); `witnesses` are the scans that may have seen through a
-  // point (those near enough to the sub-grid), saw_through(point, scan, strict) asks one, by the
-  // strict test for the seeds of an object and the loose one for its growth.
+  // floor under a person is the floor); witnesses(local) are the scans that may have seen through
+  // a point there (the nearest stations), saw_through(point, scan, strict) asks one, by the strict
+  // test for the seeds of an object and the loose one for its growth. A voxel that two scans
+  // measured is no seed: both saw something there.
   std::vector<VoxelScan> Dynamic(
-      const SubgridVoxels& voxels, absl::Span<const uint32_t> witnesses,
+      const SubgridVoxels& voxels,
+      absl::FunctionRef<absl::Span<const uint32_t>(uint32_t)> witnesses,
       absl::FunctionRef<bool(uint32_t)> is_floor,
       absl::FunctionRef<bool(const Eigen::Vector3f&, uint32_t, bool)> saw_through) const;
 

@@ -129,6 +129,7 @@ TEST(ParamDefaultsTest, FloorplanParamsAgreeWithFloorplanOptions) {
     EXPECT_DOUBLE_EQ(o->simplify_tolerance_m, thesis.simplify_tolerance_m);
     EXPECT_EQ(o->remove_moving, thesis.remove_moving);
     EXPECT_DOUBLE_EQ(o->moving_witness_range_m, thesis.moving_witness_range_m);
+    EXPECT_EQ(o->moving_witnesses, thesis.moving_witnesses);
     EXPECT_EQ(o->range_image_mib, thesis.range_image_mib);
     EXPECT_EQ(o->subgrid_voxels, thesis.subgrid_voxels);
     EXPECT_EQ(o->saturated_run_voxels, thesis.saturated_run_voxels);

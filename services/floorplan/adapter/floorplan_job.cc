@@ -159,6 +159,7 @@ absl::StatusOr<FloorplanJobOptions> FloorplanOptionsFromParams(const v1::Floorpl
   o.simplify_tolerance_m = Or(p.simplify_tolerance(), o.simplify_tolerance_m);
   o.remove_moving = !p.keep_moving();
   o.moving_witness_range_m = Or(p.moving_witness_range(), o.moving_witness_range_m);
+  o.moving_witnesses = p.moving_witnesses() != 0 ? p.moving_witnesses() : o.moving_witnesses;
   o.range_image_mib = p.range_image_mib() != 0 ? p.range_image_mib() : o.range_image_mib;
   if (p.saturated_run() < -1) return absl::InvalidArgumentError("saturated_run: -1 or more");
   o.saturated_run_voxels = p.saturated_run() == 0    ? o.saturated_run_voxels
