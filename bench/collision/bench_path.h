@@ -3,14 +3,21 @@
 
 #include <string>
 
+#include "absl/status/statusor.h"
 #include "services/ground/floor_surface.h"
 
 namespace scanforge {
 
-// path.json of a serpentine `length` metres long over `floor`: aisles along x 1.5 m inside
-// the floor's grid, joined at their ends, each aisle moved in y until all of it lies on the
-// surveyed floor; sampled every `step` metres. No safety zone: FCL has none to compare with.
-std::string SerpentinePath(const FloorSurface& floor, double length, double step);
+// path.json of a serpentine `length` metres long over `floor`, sampled every `step` metres:
+// aisles along the longer side of the largest axis-aligned rectangle of f_g's cells where a
+// pose has a height and a normal (`normal_baseline`, CollisionParams' default), joined at their
+// ends. The surveyed floor of a scanned hall is not its grid's frame (racks' footprints, the
+// stations' blind disks and unscanned corners have no f_g), so the rectangle is searched, not
+// assumed. The path is checked with the service's own PathPoses before it is returned:
+// FAILED_PRECONDITION with its error when a sample is still off the floor. No safety zone: FCL
+// has none to compare with.
+absl::StatusOr<std::string> SerpentinePath(const FloorSurface& floor, double length, double step,
+                                           double normal_baseline = 0.25);
 
 }  // namespace scanforge
 

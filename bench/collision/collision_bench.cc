@@ -34,6 +34,7 @@ ABSL_FLAG(double, octree_resolution, 0.05, "OctoMap leaf size (m) for the FCL pe
 ABSL_FLAG(int32_t, clients, 5, "Streaming plugin clients at once.");
 ABSL_FLAG(double, rate, 60, "Poses a second each client sends.");
 ABSL_FLAG(double, seconds, 10, "How long the clients stream.");
+ABSL_FLAG(bool, library_only, false, "Skip the gateway's figures (profiling the library).");
 ABSL_FLAG(std::string, bench_dir, "", "Where the gateway's data go (default: a temp dir).");
 
 namespace scanforge {
@@ -77,8 +78,23 @@ int Run() {
   if (!ground.ok() || !ground->has_value()) return 1;
   absl::StatusOr<FloorSurface> floor = LoadFloorSurface(**ground, 0.05);
   if (!floor.ok()) return 1;
+  {
+    const GridFrame& f = floor->frame();
+    int64_t with_height = 0;
+    for (float z : floor->grid().values()) with_height += std::isfinite(z);
+    std::printf(
+        "f_g of ground job %s: %d x %d cells of %.3f m from (%.3f, %.3f), %lld with a "
+        "height\n",
+        (*ground)->job_id.c_str(), f.width, f.height, f.resolution, f.origin_x, f.origin_y,
+        static_cast<long long>(with_height));
+  }
   // 100 m at 0.01 m: the issue's 10 k poses.
-  const std::string path_json = SerpentinePath(*floor, 100, 0.01);
+  absl::StatusOr<std::string> serpentine = SerpentinePath(*floor, 100, 0.01);
+  if (!serpentine.ok()) {
+    std::fprintf(stderr, "path: %s\n", serpentine.status().ToString().c_str());
+    return 1;
+  }
+  const std::string& path_json = *serpentine;
   std::printf("path: %s\n", path_json.c_str());
 
   // Through the gateway first, while the process's corridor cache is still cold.
@@ -87,18 +103,21 @@ int Run() {
   params.set_survey_id((*survey)->survey_id);
   params.set_vehicle(*vehicle_json);
   params.set_path(path_json);
-  int64_t answered = 0;
-  absl::StatusOr<double> cold = TimeCheckPath(target, params, &answered);
-  absl::StatusOr<double> warm = TimeCheckPath(target, params, &answered);
-  if (!cold.ok() || !warm.ok()) {
-    std::fprintf(stderr, "CheckPath through the gateway: %s\n",
-                 (cold.ok() ? warm.status() : cold.status()).ToString().c_str());
-    return 1;
+  const bool through_gateway = !absl::GetFlag(FLAGS_library_only);
+  if (through_gateway) {
+    int64_t answered = 0;
+    absl::StatusOr<double> cold = TimeCheckPath(target, params, &answered);
+    absl::StatusOr<double> warm = TimeCheckPath(target, params, &answered);
+    if (!cold.ok() || !warm.ok()) {
+      std::fprintf(stderr, "CheckPath through the gateway: %s\n",
+                   (cold.ok() ? warm.status() : cold.status()).ToString().c_str());
+      return 1;
+    }
+    std::printf(
+        "gateway CheckPath, 100 m path, %lld poses (clearances on): cold %.3f s, warm "
+        "%.1f ms\n",
+        static_cast<long long>(answered), *cold, *warm * 1e3);
   }
-  std::printf(
-      "gateway CheckPath, 100 m path, %lld poses (clearances on): cold %.3f s, warm "
-      "%.1f ms\n",
-      static_cast<long long>(answered), *cold, *warm * 1e3);
 
   absl::StatusOr<VehicleDocument> document = ParseVehicleJson(*vehicle_json);
   absl::StatusOr<PathDocument> path = ParsePathJson(path_json);
@@ -110,10 +129,6 @@ int Run() {
   v1::CheckPosesSetup setup;
   *setup.mutable_params() = params;
   setup.mutable_params()->clear_path();
-  setup.mutable_region()->set_min_x(1);
-  setup.mutable_region()->set_min_y(1);
-  setup.mutable_region()->set_max_x(15);
-  setup.mutable_region()->set_max_y(11);
   std::vector<v1::FloorPose> floor_poses;
   PathCheckOptions options;
   options.check.clearance = false;
@@ -124,6 +139,16 @@ int Run() {
     std::fprintf(stderr, "CheckPath in the library: %s\n", first.status().ToString().c_str());
     return 1;
   }
+  // The region: the path's bounding box, a centimetre wider.
+  Eigen::Vector2d lo = first->poses.front().position.head<2>(), hi = lo;
+  for (const VehiclePose& pose : first->poses) {
+    lo = lo.cwiseMin(pose.position.head<2>());
+    hi = hi.cwiseMax(pose.position.head<2>());
+  }
+  setup.mutable_region()->set_min_x(lo.x() - 0.01);
+  setup.mutable_region()->set_min_y(lo.y() - 0.01);
+  setup.mutable_region()->set_max_x(hi.x() + 0.01);
+  setup.mutable_region()->set_max_y(hi.y() + 0.01);
   for (const VehiclePose& pose : first->poses) {
     v1::FloorPose p;
     p.set_x(pose.position.x());
@@ -131,18 +156,20 @@ int Run() {
     p.set_heading_rad(std::atan2(pose.rotation(1, 0), pose.rotation(0, 0)));
     floor_poses.push_back(p);
   }
-  absl::StatusOr<StreamLatency> streams =
-      StreamClients(target, setup, floor_poses, absl::GetFlag(FLAGS_clients),
-                    absl::GetFlag(FLAGS_rate), absl::GetFlag(FLAGS_seconds));
-  if (!streams.ok()) {
-    std::fprintf(stderr, "streams: %s\n", streams.status().ToString().c_str());
-    return 1;
+  if (through_gateway) {
+    absl::StatusOr<StreamLatency> streams =
+        StreamClients(target, setup, floor_poses, absl::GetFlag(FLAGS_clients),
+                      absl::GetFlag(FLAGS_rate), absl::GetFlag(FLAGS_seconds));
+    if (!streams.ok()) {
+      std::fprintf(stderr, "streams: %s\n", streams.status().ToString().c_str());
+      return 1;
+    }
+    std::printf(
+        "%d CheckPoses clients x %.0f poses/s x %.0f s: %lld poses, latency p50 %.2f ms, "
+        "p99 %.2f ms, max %.2f ms\n",
+        absl::GetFlag(FLAGS_clients), absl::GetFlag(FLAGS_rate), absl::GetFlag(FLAGS_seconds),
+        static_cast<long long>(streams->poses), streams->p50_ms, streams->p99_ms, streams->max_ms);
   }
-  std::printf(
-      "%d CheckPoses clients x %.0f poses/s x %.0f s: %lld poses, latency p50 %.2f ms, "
-      "p99 %.2f ms, max %.2f ms\n",
-      absl::GetFlag(FLAGS_clients), absl::GetFlag(FLAGS_rate), absl::GetFlag(FLAGS_seconds),
-      static_cast<long long>(streams->poses), streams->p50_ms, streams->p99_ms, streams->max_ms);
 
   // Ours in the library, one thread: the first run read the tiles and built the corridors.
   const double poses = static_cast<double>(first->poses.size());
