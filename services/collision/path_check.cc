@@ -16,7 +16,33 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+double Area(const CorridorBounds& bounds) {
+  const Eigen::Vector2d span = (bounds.max - bounds.min).cwiseMax(0.0);
+  return span.x() * span.y();
+}
+
 }  // namespace
+
+std::vector<PoseRange> CorridorRanges(const std::vector<VehiclePose>& poses, const Vehicle& vehicle,
+                                      const PoseCheckOptions& options) {
+  std::vector<PoseRange> ranges;
+  double separate = 0;  // the summed areas of the current range's segments' corridors
+  for (size_t begin = 0; begin < poses.size();) {
+    size_t end = begin;
+    while (end < poses.size() && poses[end].segment == poses[begin].segment) ++end;
+    const double area = Area(SegmentCorridor(poses, begin, end, vehicle, options));
+    if (!ranges.empty() && Area(SegmentCorridor(poses, ranges.back().begin, end, vehicle,
+                                                options)) <= separate + area) {
+      ranges.back().end = end;
+      separate += area;
+    } else {
+      ranges.push_back({begin, end});
+      separate = area;
+    }
+    begin = end;
+  }
+  return ranges;
+}
 
 CorridorBounds SegmentCorridor(const std::vector<VehiclePose>& poses, size_t begin, size_t end,
                                const Vehicle& vehicle, const PoseCheckOptions& options) {
@@ -72,10 +98,8 @@ absl::Status CheckPathPoses(
   }
   absl::StatusOr<std::vector<VehiclePose>> poses = PathPoses(path, floor, options.poses);
   if (!poses.ok()) return poses.status();
-  for (size_t begin = 0; begin < poses->size();) {
-    const int segment = (*poses)[begin].segment;
-    size_t end = begin;
-    while (end < poses->size() && (*poses)[end].segment == segment) ++end;
+  for (const PoseRange& range : CorridorRanges(*poses, vehicle, options.check)) {
+    const size_t begin = range.begin, end = range.end;
     auto started = std::chrono::steady_clock::now();
     absl::StatusOr<std::shared_ptr<const CorridorIndex>> corridor =
         source.Corridor(SegmentCorridor(*poses, begin, end, vehicle, options.check));
@@ -93,7 +117,7 @@ absl::Status CheckPathPoses(
       absl::Status checked = ParallelFor(pieces, options.threads, [&](size_t piece) {
         const size_t a = chunk + piece * kChunk, b = std::min(chunk_end, a + kChunk);
         for (size_t i = a; i < b; ++i) {
-          results[i - begin] = checker.Check((*poses)[i], zones[segment]);
+          results[i - begin] = checker.Check((*poses)[i], zones[(*poses)[i].segment]);
         }
         return absl::OkStatus();
       });
@@ -104,7 +128,6 @@ absl::Status CheckPathPoses(
       }
     }
     totals->check_seconds += SecondsSince(started);
-    begin = end;
   }
   return absl::OkStatus();
 }

@@ -43,14 +43,25 @@ struct PathCheck {
 CorridorBounds SegmentCorridor(const std::vector<VehiclePose>& poses, size_t begin, size_t end,
                                const Vehicle& vehicle, const PoseCheckOptions& options);
 
+// Consecutive poses [begin, end) checked against one corridor.
+struct PoseRange {
+  size_t begin = 0, end = 0;
+};
+
+// The poses' segments, consecutive ones joined while the corridor of the joined poses covers no
+// more floor than their own corridors together (a serpentine's aisles, a segment doubling
+// back): the tiles are read and the points indexed once for them, not once per segment.
+std::vector<PoseRange> CorridorRanges(const std::vector<VehiclePose>& poses, const Vehicle& vehicle,
+                                      const PoseCheckOptions& options);
+
 // The zone a segment names on `vehicle`; INVALID_ARGUMENT naming the segment when the vehicle
 // has none of that name. nullptr for a segment without zone.
 absl::StatusOr<const SafetyZone*> SegmentZone(const Vehicle& vehicle,
                                               const PathSegmentSpec& segment, int index);
 
-// Checks `vehicle` along `path`: poses on `floor`, each segment against its own corridor from
-// `source`, poses checked in parallel; `emit` gets every pose in path order as soon as its chunk
-// is done (the gRPC stream sends them on).
+// Checks `vehicle` along `path`: poses on `floor`, each of CorridorRanges against its own
+// corridor from `source`, poses checked in parallel; `emit` gets every pose in path order as soon
+// as its chunk is done (the gRPC stream sends them on).
 absl::Status CheckPathPoses(
     const Vehicle& vehicle, const PathDocument& path, const FloorSurface& floor,
     CorridorSource& source, const PathCheckOptions& options,

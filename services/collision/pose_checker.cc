@@ -30,6 +30,10 @@ PoseResult PoseChecker::Check(const VehiclePose& pose, const SafetyZone* zone) c
     });
   }
 
+  // The OBB tree top down, one box query per node: an inner node whose box holds no point
+  // prunes its subtree; a leaf's query stops at the first point its part's hull holds, keeping
+  // the first its box holds otherwise. Each part's region is read once and most queries end at
+  // their first point, where one query of the root's box read every point in it per pose.
   const ObbTree& tree = vehicle_.tree;
   const size_t parts = vehicle_.parts.size();
   std::vector<const Eigen::Vector3d*> in_hull(parts, nullptr), in_box(parts, nullptr);
@@ -37,29 +41,34 @@ PoseResult PoseChecker::Check(const VehiclePose& pose, const SafetyZone* zone) c
   // Sized for the deepest tree a vehicle gets (the balance check bounds it).
   std::vector<int> stack;
   stack.reserve(64);
-  ForEachNear(pose, tree.nodes[tree.root].box, 0,
-              [&](const Eigen::Vector3d& p, const Eigen::Vector3d& local) {
-                stack.clear();
-                stack.push_back(tree.root);
-                while (!stack.empty()) {
-                  const ObbTree::Node& node = tree.nodes[stack.back()];
-                  stack.pop_back();
-                  if (!node.box.Contains(local)) continue;
-                  if (node.part < 0) {
-                    stack.push_back(node.left);
-                    stack.push_back(node.right);
-                    continue;
-                  }
-                  if (in_hull[node.part] != nullptr) continue;
-                  if (vehicle_.parts[node.part].hull.Contains(local)) {
-                    in_hull[node.part] = &p;
-                    ++hulls_hit;
-                  } else if (in_box[node.part] == nullptr) {
-                    in_box[node.part] = &p;
-                  }
-                }
-                return hulls_hit < parts;
-              });
+  stack.push_back(tree.root);
+  while (!stack.empty()) {
+    const ObbTree::Node& node = tree.nodes[stack.back()];
+    stack.pop_back();
+    if (node.part < 0) {
+      bool any = false;
+      ForEachNear(pose, node.box, 0, [&](const Eigen::Vector3d&, const Eigen::Vector3d& local) {
+        any = node.box.Contains(local);
+        return !any;
+      });
+      if (any) {
+        stack.push_back(node.left);
+        stack.push_back(node.right);
+      }
+      continue;
+    }
+    const VehiclePart& part = vehicle_.parts[node.part];
+    ForEachNear(pose, node.box, 0, [&](const Eigen::Vector3d& p, const Eigen::Vector3d& local) {
+      if (!node.box.Contains(local)) return true;
+      if (part.hull.Contains(local)) {
+        in_hull[node.part] = &p;
+        ++hulls_hit;
+        return false;
+      }
+      if (in_box[node.part] == nullptr) in_box[node.part] = &p;
+      return true;
+    });
+  }
   for (size_t part = 0; part < parts; ++part) {
     if (in_hull[part] != nullptr) {
       result.events.push_back({.kind = CollisionEvent::Kind::kPart,
