@@ -114,8 +114,14 @@ std::optional<Eigen::Vector2d> ProjectedPoints::Nearest(const Eigen::Vector2d& p
       if (it == buckets_.end()) continue;
       for (const Eigen::Vector2f& q : it->second) {
         const double d = (q.cast<double>() - p).squaredNorm();
-        if (d <= best) {
+        // Points lie on a lattice, so ties happen: the lowest (x, y) wins, whatever order the
+        // threads added them in.
+        if (d < best ||
+            (d == best && nearest &&
+             std::pair(q.x(), q.y()) < std::pair<float, float>(nearest->x(), nearest->y()))) {
           best = d;
+          nearest = q.cast<double>();
+        } else if (d == best && !nearest) {
           nearest = q.cast<double>();
         }
       }

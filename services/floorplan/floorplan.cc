@@ -4,8 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <numbers>
 #include <optional>
+#include <tuple>
 #include <utility>
 
 #include "absl/container/flat_hash_map.h"
@@ -160,6 +162,11 @@ absl::Status TraceSubgrid(int index, const RayBuckets& buckets, const HeightGrid
   const VoxelFrame& frame = layout.frame;
   absl::StatusOr<std::vector<TracedRay>> rays = buckets.Read(index);
   if (!rays.ok()) return rays.status();
+  // The threads that filed them interleaved; in a fixed order (each scan's rays together, by
+  // where they end) every run traces the same batches, and a batch's rays converge.
+  std::sort(rays->begin(), rays->end(), [](const TracedRay& a, const TracedRay& b) {
+    return std::tie(a.scan, a.z, a.y, a.x) < std::tie(b.scan, b.z, b.y, b.x);
+  });
   SubgridVoxels voxels(frame, layout.col0(index), layout.row0(index), layout.cols(index),
                        layout.rows(index));
   SubgridMotion motion;
@@ -173,12 +180,30 @@ absl::Status TraceSubgrid(int index, const RayBuckets& buckets, const HeightGrid
   }
   const size_t chunk = 1 << 14;
   const size_t chunks = (rays->size() + chunk - 1) / chunk;
+  // A seen plane per thread, taken by a batch and cleared after it.
+  absl::Mutex planes_mu;
+  std::vector<std::unique_ptr<SeenPlane>> planes;
   absl::Status traced = ParallelFor(chunks, options.threads, [&](size_t c) {
+    std::unique_ptr<SeenPlane> seen;
+    if (options.saturated_run_voxels > 0) {
+      absl::MutexLock lock(&planes_mu);
+      if (planes.empty()) {
+        seen = std::make_unique<SeenPlane>(voxels);
+      } else {
+        seen = std::move(planes.back());
+        planes.pop_back();
+      }
+    }
     const size_t end = std::min(rays->size(), (c + 1) * chunk);
     for (size_t r = c * chunk; r < end; ++r) {
       const TracedRay& ray = (*rays)[r];
-      voxels.Trace(buckets.origins()[ray.scan], {ray.x, ray.y, ray.z},
-                   options.saturated_run_voxels);
+      voxels.Trace(buckets.origins()[ray.scan], {ray.x, ray.y, ray.z}, options.saturated_run_voxels,
+                   seen.get());
+    }
+    if (seen != nullptr) {
+      seen->Clear();
+      absl::MutexLock lock(&planes_mu);
+      planes.push_back(std::move(seen));
     }
     return absl::OkStatus();
   });

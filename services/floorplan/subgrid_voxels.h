@@ -62,10 +62,13 @@ class SubgridVoxels {
   // Marks every voxel of the segment from `origin` to `end` (metres from the frame's minimum
   // corner) that lies in this sub-grid as traversed, except the one `end` lies in (a full voxel
   // too: it is E should its points turn out to be moving objects), walking from `end` back to
-  // the origin. With saturated_run > 0 it stops after that many voxels in a row that were marked
-  // already (by the scan's other rays, which all converge on its origin); 0 traces the whole
-  // segment.
-  void Trace(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, int saturated_run);
+  // the origin. With a `seen` plane it stops after saturated_run voxels in a row that rays traced
+  // with the same plane marked already (a scan's rays converge on its origin, so near it they
+  // all run through the same voxels). `seen` belongs to one thread and one batch of rays, so
+  // where a ray stops does not depend on the other threads: the grid is the same on every run.
+  // Null traces the whole segment.
+  void Trace(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, int saturated_run,
+             class SeenPlane* seen);
 
  private:
   static uint64_t Bit(uint32_t local) { return uint64_t{1} << (local & 63); }
@@ -81,14 +84,39 @@ class SubgridVoxels {
             Bit(local)) != 0;
   }
 
+  friend class SeenPlane;
   double size_;
   int col0_, row0_, cols_, rows_, levels_;
   std::vector<uint64_t> full_;
   std::vector<uint64_t> traversed_;
 };
 
+// One thread's marks for a batch of rays (SubgridVoxels::Trace), cleared between batches in time
+// proportional to what the batch marked.
+class SeenPlane {
+ public:
+  explicit SeenPlane(const SubgridVoxels& voxels) : bits_(voxels.traversed_.size(), 0) {}
+  // Marks `local`; whether it was marked already.
+  bool TestAndSet(uint32_t local) {
+    uint64_t& word = bits_[local >> 6];
+    const uint64_t bit = uint64_t{1} << (local & 63);
+    if (word & bit) return true;
+    if (word == 0) touched_.push_back(local >> 6);
+    word |= bit;
+    return false;
+  }
+  void Clear() {
+    for (uint32_t w : touched_) bits_[w] = 0;
+    touched_.clear();
+  }
+
+ private:
+  std::vector<uint64_t> bits_;
+  std::vector<uint32_t> touched_;
+};
+
 inline void SubgridVoxels::Trace(const Eigen::Vector3f& origin, const Eigen::Vector3f& end,
-                                 int saturated_run) {
+                                 int saturated_run, SeenPlane* seen) {
   // From the end back towards the origin, in voxel units of this sub-grid: p(t) = e + t (o - e).
   const Eigen::Vector3d o(origin.x() / size_ - col0_, origin.y() / size_ - row0_,
                           origin.z() / size_);
@@ -124,22 +152,19 @@ inline void SubgridVoxels::Trace(const Eigen::Vector3f& origin, const Eigen::Vec
   }
   const int end_voxel[3] = {static_cast<int>(std::floor(e[0])), static_cast<int>(std::floor(e[1])),
                             static_cast<int>(std::floor(e[2]))};
-  int run = 0;  // voxels in a row that other rays had already marked empty
+  int run = 0;  // voxels in a row that the batch's other rays had marked already
   while (true) {
     const int axis = next[0] < next[1] ? (next[0] < next[2] ? 0 : 2) : (next[1] < next[2] ? 1 : 2);
     const bool is_end = v[0] == end_voxel[0] && v[1] == end_voxel[1] && v[2] == end_voxel[2];
     if (!is_end) {
       const uint32_t local = Local(v[0], v[1], v[2]);
-      if (full(local)) {
-        Set(traversed_, local);
+      Set(traversed_, local);
+      if (full(local) || seen == nullptr || !seen->TestAndSet(local)) {
         run = 0;
-      } else if (traversed(local)) {
+      } else if (++run >= saturated_run) {
         // Towards its origin a scan's rays converge: once a ray runs through voxels its
         // neighbours have all marked already, the rest of its way is marked too.
-        if (saturated_run > 0 && ++run >= saturated_run) return;
-      } else {
-        Set(traversed_, local);
-        run = 0;
+        return;
       }
     }
     if (next[axis] >= t1) return;
