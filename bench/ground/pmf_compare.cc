@@ -107,6 +107,12 @@ ABSL_FLAG(std::string, work_dir, "",
           "Where the PCD files, the tool's logs and our store go (replaced if present). Empty: a "
           "fresh directory under the system temp dir, removed afterwards.");
 ABSL_FLAG(bool, keep_files, false, "Keep --work_dir's files afterwards.");
+ABSL_FLAG(std::string, lost_csv, "",
+          "Write our mistakes here, one line each: x,y,z,verdict (floor lost: its verdict; "
+          "taken for floor wrongly: 3).");
+ABSL_FLAG(bool, breakdown, false,
+          "Print where our strict mistakes lie (by height above the floor and distance to a "
+          "surface, per label).");
 
 namespace scanforge {
 namespace {
@@ -622,7 +628,8 @@ int Main(int argc, char** argv) {
     options.max_floor_slope = absl::GetFlag(FLAGS_max_floor_slope);
     options.max_floor_step = absl::GetFlag(FLAGS_max_floor_step);
     absl::StatusOr<GroundQuality> quality =
-        EvaluateGround(scene, options, dir + "/ours", false, absl::GetFlag(FLAGS_derive_lengths));
+        EvaluateGround(scene, options, dir + "/ours", !absl::GetFlag(FLAGS_lost_csv).empty(),
+                       absl::GetFlag(FLAGS_derive_lengths));
     Row row;
     row.method = "ours";
     if (!quality.ok()) {
@@ -639,6 +646,29 @@ int Main(int argc, char** argv) {
                         simulate::LabelName(static_cast<simulate::Label>(label)), " ", n);
       }
       std::printf("  ours false positives by label: %s\n", by_label.c_str());
+      if (const std::string path = absl::GetFlag(FLAGS_lost_csv); !path.empty()) {
+        std::ofstream csv(path);
+        for (const GroundQuality::LostPoint& p : quality->lost) {
+          csv << p.x << ',' << p.y << ',' << p.z << ',' << static_cast<int>(p.verdict) << '\n';
+        }
+        if (!csv) std::fprintf(stderr, "pmf_compare: cannot write %s\n", path.c_str());
+      }
+      if (absl::GetFlag(FLAGS_breakdown)) {
+        for (const VirtualPoint& g : quality->result.selection.inliers) {
+          std::printf("virtual point of scan %u: (%.3f, %.3f, %.4f), eta %.4f m\n", g.scan,
+                      g.point.x(), g.point.y(), g.point.z(), g.peak_span);
+        }
+        for (const RemovedVirtualPoint& r : quality->result.selection.removed) {
+          std::printf("virtual point of scan %u removed: %s\n", r.point.scan, r.reason.c_str());
+        }
+        const auto& lost = quality->confusion.false_negative_by_phase;
+        std::printf(
+            "floor lost: outside the cones %llu, steep normal %llu, not reached %llu, wall foot "
+            "%llu\n%s\n",
+            static_cast<unsigned long long>(lost[0]), static_cast<unsigned long long>(lost[1]),
+            static_cast<unsigned long long>(lost[2]), static_cast<unsigned long long>(lost[4]),
+            quality->breakdown.Format().c_str());
+      }
       row.points_in = quality->confusion.total();
       row.ground_out = quality->confusion.true_positive + quality->confusion.false_positive;
       row.seconds = absl::StrFormat("%.1f", quality->segment_seconds + quality->classify_seconds);

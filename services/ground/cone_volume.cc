@@ -9,7 +9,7 @@ namespace scanforge {
 ConeVolume::ConeVolume(const std::vector<VirtualPoint>& inliers, Slopes slopes) : slopes_(slopes) {
   cones_.reserve(inliers.size());
   for (const VirtualPoint& g : inliers) {
-    cones_.push_back({g.point.x(), g.point.y(), g.point.z(), 0.5 * g.peak_span});
+    cones_.push_back({g.point.x(), g.point.y(), g.point.z(), 0.5 * g.peak_span, g.ring_radius});
   }
 }
 
@@ -31,14 +31,14 @@ ConeVolume::Region ConeVolume::RegionFor(double min_x, double min_y, double max_
     // Over the rectangle, cone i's upper bound is at most z + η/2 + rise(far), its lower at
     // least z - η/2 - rise(far); a cone whose best case is looser than another's worst never
     // decides.
-    lowest_upper = std::min(lowest_upper, c.z + c.half_eta + slopes_.Rise(ranges[i].far));
-    highest_lower = std::max(highest_lower, c.z - c.half_eta - slopes_.Rise(ranges[i].far));
+    lowest_upper = std::min(lowest_upper, c.z + c.Reach(slopes_, ranges[i].far));
+    highest_lower = std::max(highest_lower, c.z - c.Reach(slopes_, ranges[i].far));
   }
   Region region;
   region.slopes_ = slopes_;
   for (size_t i = 0; i < cones_.size(); ++i) {
     const Region::Cone& c = cones_[i];
-    const double reach = c.half_eta + slopes_.Rise(ranges[i].near);
+    const double reach = c.Reach(slopes_, ranges[i].near);
     if (c.z + reach <= lowest_upper || c.z - reach >= highest_lower) region.cones_.push_back(c);
   }
   return region;
@@ -48,7 +48,7 @@ bool ConeVolume::Region::Contains(double x, double y, double z) const {
   if (cones_.empty()) return false;
   for (const Cone& c : cones_) {
     const double dx = x - c.x, dy = y - c.y;
-    const double reach = c.half_eta + slopes_.Rise(std::sqrt(dx * dx + dy * dy));
+    const double reach = c.Reach(slopes_, std::sqrt(dx * dx + dy * dy));
     if (std::abs(z - c.z) > reach) return false;
   }
   return true;

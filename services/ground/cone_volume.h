@@ -11,9 +11,11 @@ namespace scanforge {
 // Phase 3's volume V = ∩ V_i (thesis 3.6, 3.7): a point is kept when, for every inlier virtual
 // point g_i, |z - g_iz| <= η_i / 2 + rise(d_i(x, y)). The thesis's rise is I_max d; ours also
 // lets the floor climb a ramp: rise(d) = min(s d, I_max d + R), ramps of slope up to s
-// (max_floor_slope) lifting it by at most R (max_ramp_rise) on top of the overall I_max. With
-// s = I_max or R = 0 it is the thesis's cone. Testing every cone for every point would cost
-// O(stations) per point, so a region first keeps only the cones that can bound it.
+// (max_floor_slope) lifting it by at most R (max_ramp_rise) on top of the overall I_max. The
+// ramp term starts ρ_i behind the apex, ρ_i being the virtual point's ring radius: g_iz is the
+// floor's height on a ring around the station, so a station on a ramp stands up to s ρ_i above
+// it. With s = I_max or R = 0 it is the thesis's cone. Testing every cone for every point would
+// cost O(stations) per point, so a region first keeps only the cones that can bound it.
 class ConeVolume {
  public:
   struct Slopes {
@@ -21,7 +23,9 @@ class ConeVolume {
     double floor_slope = 0.02;  // s >= I_max
     double ramp_rise = 0;       // R, m
     // Nondecreasing in d, which the region pruning relies on.
-    double Rise(double d) const { return std::min(floor_slope * d, max_slope * d + ramp_rise); }
+    double Rise(double d, double ring_radius) const {
+      return std::min(floor_slope * (d + ring_radius), max_slope * d + ramp_rise);
+    }
   };
   ConeVolume(const std::vector<VirtualPoint>& inliers, Slopes slopes);
 
@@ -36,7 +40,10 @@ class ConeVolume {
    private:
     friend class ConeVolume;
     struct Cone {
-      double x, y, z, half_eta;
+      double x, y, z, half_eta, ring_radius;
+      double Reach(const Slopes& slopes, double d) const {
+        return half_eta + slopes.Rise(d, ring_radius);
+      }
     };
     std::vector<Cone> cones_;
     Slopes slopes_;

@@ -30,6 +30,11 @@ constexpr int kHaloCells = 2;
 // Warn when more than 1 / kUnreachedWarning of the level candidates are not reached.
 constexpr uint64_t kUnreachedWarning = 50;
 constexpr double kWallFootReach = 0.05;  // m above a ground voxel searched for what is not ground
+// The foot strip is up to 3 voxels wide (a foot voxel and its neighbours, each way), so the floor
+// under a foot is fitted over at least this many voxels: with coarse voxels wall_foot_floor_radius
+// reaches only other foot voxels, and the fit falls back to the voxel's own centroid, which the
+// wall lifts.
+constexpr double kWallFootFitVoxels = 4;
 
 class PhaseTimer {
  public:
@@ -179,6 +184,10 @@ TileClasses ClassifyVoxels(const TileWindow& window, const GroundTiles& tiles,
   const CandidateTile& center = window.center();
   const double voxel = center.layout.voxel_size;
   const int64_t reach = std::max<int64_t>(1, std::lround(kWallFootReach / voxel));
+  // Within the halos (radius + voxel ≤ the larger query radius, as Validate checks).
+  const double fit_radius =
+      std::min(std::max(options.wall_foot_floor_radius, kWallFootFitVoxels * voxel),
+               std::max(options.normal_radius, options.grow_radius) - voxel);
   std::array<const GroundTileState*, 9> states{};
   for (int slot = 0; slot < 9; ++slot) {
     if (window.tile(slot) != nullptr) states[slot] = tiles.Find(window.tile(slot)->layout.tile);
@@ -235,7 +244,7 @@ TileClasses ClassifyVoxels(const TileWindow& window, const GroundTiles& tiles,
     if (foot[TileWindow::kCenter][i]) {
       v.foot = static_cast<uint32_t>(classes.feet.size());
       classes.feet.push_back(
-          FitFloor(window, i, options.wall_foot_floor_radius, options.max_slope(),
+          FitFloor(window, i, fit_radius, options.floor_slope(),
                    [&](int slot, uint32_t j) { return ground(slot, j) && !foot[slot][j]; }));
     }
     classes.voxels[i] = v;

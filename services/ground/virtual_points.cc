@@ -91,6 +91,9 @@ absl::StatusOr<VirtualPoint> ExtractVirtualPoint(const v1::ScanRecord& scan,
   point.peak_count = peak->second;
   point.peak_width = high - low + 1;
   point.peak_span = point.peak_width * size;
+  const double height = point.station_z - point.point.z();
+  constexpr double kDegToRad = 3.14159265358979323846 / 180;
+  if (phi2 < 0 && height > 0) point.ring_radius = height / std::tan(-phi2 * kDegToRad);
   return point;
 }
 

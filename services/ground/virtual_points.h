@@ -37,6 +37,10 @@ struct VirtualPoint {
   int peak_width = 0;           // w_j, in bins
   double peak_span = 0;         // η_j = w_j Δh (m), the virtual point's height uncertainty (3.7)
   uint64_t band_count = 0;      // returns in the band
+  // The horizontal radius of the band's outer ring on the floor, (z_j - e_j) / tan|φ2|: e_j is a
+  // height measured that far from the station, not under it (0 when the band reaches the
+  // horizon).
+  double ring_radius = 0;
 };
 
 // The virtual point of one scan; NOT_FOUND (naming the scan) when it has no origin or no returns

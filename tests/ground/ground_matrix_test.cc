@@ -53,29 +53,30 @@ TEST_P(GroundMatrixTest, DefaultsHoldTheirScore) {
 INSTANTIATE_TEST_SUITE_P(
     Surveys, GroundMatrixTest,
     ::testing::Values(
-        Cell{"5mrad", 16, 12, 5, 6, 0.993}, Cell{"15mrad", 24, 16, 15, 8, 0.987},
-        Cell{"registration_tilt", 16, 12, 5, 6, 0.99,
+        Cell{"5mrad", 16, 12, 5, 6, 0.997}, Cell{"15mrad", 24, 16, 15, 8, 0.993},
+        Cell{"registration_tilt", 16, 12, 5, 6, 0.997,
              [](simulate::SurveyOptions& s) {
                s.max_registration_shift = 0.002;
                s.max_registration_turn_deg = 0.005;
                s.scanner.max_tilt_deg = 0.02;
              }},
         // Mixed pixels count as not floor, even those within a few mm of it.
-        Cell{"mixed_pixels_outliers", 16, 12, 5, 6, 0.96,
+        Cell{"mixed_pixels_outliers", 16, 12, 5, 6, 0.97,
              [](simulate::SurveyOptions& s) {
                s.scanner.mixed_pixel_fraction = 0.05;
                s.scanner.outlier_fraction = 1e-4;
                s.scanner.range_noise = 0.002;
              }},
         // The simulator's own floor: 2 % sections, a 3 cm drain with 20 % flanks (not floor at
-        // s = 0.15), and a 15 % ramp: 78 % of the ramp's points are found, short of the 99 % the
-        // ramps should reach (services/ground/README.md, Ramps).
-        Cell{"ramp15", 16, 12, 5, 6, 0.96,
+        // s = 0.15), and a 15 % ramp with a station at its foot, whose ring of band returns lies
+        // partly on the ramp (services/ground/README.md, Ramps). The grid's error is a pallet
+        // standing on the ramp whose top is flush with the raised level it leads to.
+        Cell{"ramp15", 16, 12, 5, 6, 0.995,
              [](simulate::SurveyOptions& s) {
                s.scene.floor = simulate::FloorOptions();
                s.scene.floor.ramp_slope = 0.15;
              },
-             0.75}),
+             0.99}),
     [](const ::testing::TestParamInfo<Cell>& info) { return info.param.name; });
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <random>
 #include <thread>
 
+#include "absl/strings/str_cat.h"
 #include "common/survey/survey_reader.h"
 #include "common/survey/survey_writer.h"
 #include "gtest/gtest.h"
@@ -101,6 +102,23 @@ TEST(ConeVolumeTest, RampsRaiseTheBoundUpToTheirRise) {
   EXPECT_TRUE(region.Contains(10, 0, 0.005 + 0.499));  // 0.02 * 10 + 0.3
   EXPECT_FALSE(region.Contains(10, 0, 0.005 + 0.501));
   EXPECT_TRUE(region.Contains(10, 0, -0.504));  // the same below
+}
+
+TEST(ConeVolumeTest, ARampStartsAtTheVirtualPointsRing) {
+  // The virtual point's height was measured on a ring 1.2 m out: a station at a ramp's foot may
+  // stand 15 % × 1.2 m above it, and the ramp climbs on from there.
+  VirtualPoint g = At(0, 0, 0);
+  g.ring_radius = 1.2;
+  ConeVolume volume({g}, {.max_slope = 0.02, .floor_slope = 0.15, .ramp_rise = 0.3});
+  ConeVolume::Region region = volume.RegionFor(-20, -20, 20, 20);
+  EXPECT_TRUE(region.Contains(1, 0, 0.005 + 0.329));  // 15 % over 1 + 1.2 m
+  EXPECT_FALSE(region.Contains(1, 0, 0.005 + 0.331));
+  EXPECT_TRUE(region.Contains(10, 0, 0.005 + 0.499));  // I_max d + R still caps it
+  EXPECT_FALSE(region.Contains(10, 0, 0.005 + 0.501));
+  // The thesis's cone (s = I_max) is unchanged by the ring.
+  ConeVolume thesis({g}, {.max_slope = 0.02, .floor_slope = 0.02, .ramp_rise = 0});
+  EXPECT_TRUE(thesis.RegionFor(-20, -20, 20, 20).Contains(5, 0, 0.005 + 0.099));
+  EXPECT_FALSE(thesis.RegionFor(-20, -20, 20, 20).Contains(5, 0, 0.005 + 0.101));
 }
 
 TEST(ConeVolumeTest, RegionKeepsOnlyDecidingCones) {
@@ -483,9 +501,23 @@ TEST(CandidateCacheTest, ACacheSmallerThanTheTilesGivesTheSameNormalsAndRegion) 
 }
 
 // Classification at a wall's foot: level floor seen from one station 1.5 m away from a wall.
-// The wall stands in the middle of a voxel column and the floor 0.5 mm into a voxel layer, so
-// the wall's lowest millimetres share their voxels with the floor in front of it.
-TEST(ClassifyTest, WallFootAboveTheFloorIsNotGroundFloorBesideItIs) {
+// The wall stands inside a voxel column and the floor 0.5 mm into a voxel layer, so the wall's
+// lowest millimetres share their voxels with the floor in front of it. With the thesis's 5 mm
+// voxels, and with the 2 cm ones a 5 mrad survey derives (a foot strip 6 cm wide, where the
+// floor must be fitted beyond wall_foot_floor_radius).
+struct WallFootCase {
+  double voxel;
+  double wall_step;  // m between the wall's scan columns
+};
+
+void PrintTo(const WallFootCase& c, std::ostream* out) { *out << c.voxel * 1e3 << " mm voxels"; }
+
+class ClassifyTest : public ::testing::TestWithParam<WallFootCase> {};
+
+TEST_P(ClassifyTest, WallFootAboveTheFloorIsNotGroundFloorBesideItIs) {
+  const double voxel = GetParam().voxel;
+  // A coarse voxel holds the floor and one wall column, as a sparse scan samples them.
+  const int wall_columns = static_cast<int>(std::lround(1.0 / GetParam().wall_step));
   TestStore store;
   constexpr double kFloorZ = 0.0005, kWallX = 5.0025;
   SurveyWriter writer(store.store.get(), Fence{}, "wall", "g", SurveyWriterOptions());
@@ -509,8 +541,10 @@ TEST(ClassifyTest, WallFootAboveTheFloorIsNotGroundFloorBesideItIs) {
   }
   const size_t floor_points = block.size();
   // The wall from 1 mm above the floor up, every 2 mm.
-  for (int j = 0; j < 500; ++j) {
-    for (int k = 0; k < 100; ++k) add(kWallX, 4.5015 + 0.002 * j, kFloorZ + 0.001 + 0.002 * k);
+  for (int j = 0; j < wall_columns; ++j) {
+    for (int k = 0; k < 100; ++k) {
+      add(kWallX, 4.5015 + GetParam().wall_step * j, kFloorZ + 0.001 + 0.002 * k);
+    }
   }
   ASSERT_TRUE(writer.Add(block).ok());
   ASSERT_TRUE(writer.EndScan().ok());
@@ -524,6 +558,10 @@ TEST(ClassifyTest, WallFootAboveTheFloorIsNotGroundFloorBesideItIs) {
   GroundOptions options;
   // The floor runs under the station: a fixed band, as there is no blind cone to find.
   options.virtual_points.auto_band = false;
+  if (voxel != options.voxel_size) {
+    options.voxel_size = voxel;
+    options.normal_radius = options.grow_radius = 10 * voxel;  // as DeriveLengths pairs them
+  }
   absl::StatusOr<std::unique_ptr<GroundSegmentation>> segmentation =
       GroundSegmentation::Create(&*survey, options, store.dir.path() + "/scratch");
   ASSERT_TRUE(segmentation.ok()) << segmentation.status();
@@ -550,14 +588,20 @@ TEST(ClassifyTest, WallFootAboveTheFloorIsNotGroundFloorBesideItIs) {
   EXPECT_EQ(floor_ground, floor_points);
   // 3 mm up the wall is beyond the floor's noise along a 45° ray (σ_z 0.7 mm): in a ground
   // voxel, but not ground. 1 mm up is within it, and taken for floor.
-  EXPECT_EQ(wall[3][PointVerdict::kWallFoot], 500);
-  EXPECT_EQ(wall[1][PointVerdict::kGround], 500);
+  EXPECT_EQ(wall[3][PointVerdict::kWallFoot], wall_columns);
+  EXPECT_EQ(wall[1][PointVerdict::kGround], wall_columns);
   for (const auto& [mm, verdicts] : wall) {
     if (mm >= 3) {
       EXPECT_EQ(verdicts.count(PointVerdict::kGround), 0u) << mm << " mm";
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Voxels, ClassifyTest,
+                         ::testing::Values(WallFootCase{0.005, 0.002}, WallFootCase{0.02, 0.02}),
+                         [](const ::testing::TestParamInfo<WallFootCase>& info) {
+                           return absl::StrCat(std::lround(info.param.voxel * 1e3), "mm");
+                         });
 
 }  // namespace
 }  // namespace scanforge

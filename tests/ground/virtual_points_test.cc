@@ -72,6 +72,8 @@ TEST(VirtualPointTest, AutoBandStartsAtTheBlindCone) {
   absl::StatusOr<VirtualPoint> p = ExtractVirtualPoint(scan, {});
   ASSERT_TRUE(p.ok());
   EXPECT_NEAR(p->point.z(), 0.0, kBin);
+  // The band's outer ring, at -58° + 10°, lies 1.5 m / tan 48° from the station.
+  EXPECT_NEAR(p->ring_radius, (1.5 - p->point.z()) / std::tan(48 * M_PI / 180), 1e-9);
   VirtualPointOptions wide;
   wide.band_width_deg = 30;
   EXPECT_NEAR(ExtractVirtualPoint(scan, wide)->point.z(), 2.0, kBin);
