@@ -14,7 +14,61 @@ constexpr double kFieldOfViewRad2 = 2 * kPi * (150.0 * kPi / 180.0);
 
 double RoundTo(double value, double step) { return std::round(value / step) * step; }
 
+double RingSpacing(double rho, double h, double step_rad) {
+  return (rho * rho + h * h) * step_rad / h;
+}
+
 }  // namespace
+
+std::vector<double> StationReach(const std::vector<v1::ScanRecord>& scans,
+                                 const v1::BoundingBox& bounds, const SpacingRule& rule) {
+  // Samples on a grid of at most this many a side; scans whose origins lie within kCoStation of
+  // each other share a cell (a second resolution or a colour pass from one station).
+  constexpr int kReachSamples = 200;
+  constexpr double kCoStation = 0.5;
+  std::vector<double> reach(scans.size(), 0);
+  std::vector<size_t> stations;
+  for (size_t i = 0; i < scans.size(); ++i) {
+    if (scans[i].has_origin()) stations.push_back(i);
+  }
+  const double min_x = bounds.min().x(), min_y = bounds.min().y();
+  const double extent = std::max(bounds.max().x() - min_x, bounds.max().y() - min_y);
+  if (stations.empty() || !(extent > 0)) {
+    std::fill(reach.begin(), reach.end(), rule.lone_reach_m);
+    return reach;
+  }
+  const double step = std::max(extent / kReachSamples, 0.05);
+  std::vector<double> distance(stations.size());
+  for (double y = min_y + step / 2; y < bounds.max().y(); y += step) {
+    for (double x = min_x + step / 2; x < bounds.max().x(); x += step) {
+      size_t nearest = 0;
+      for (size_t k = 0; k < stations.size(); ++k) {
+        const v1::Vector3& o = scans[stations[k]].origin();
+        distance[k] = std::hypot(x - o.x(), y - o.y());
+        if (distance[k] < distance[nearest]) nearest = k;
+      }
+      const v1::Vector3& owner = scans[stations[nearest]].origin();
+      for (size_t k = 0; k < stations.size(); ++k) {
+        const v1::ScanRecord& scan = scans[stations[k]];
+        if (distance[k] <= reach[stations[k]] ||
+            std::hypot(scan.origin().x() - owner.x(), scan.origin().y() - owner.y()) > kCoStation) {
+          continue;
+        }
+        // Only where the scan measured anything: a station in a side room does not reach the
+        // whole hall's box.
+        if (scan.has_bounds() && (x < scan.bounds().min().x() || x > scan.bounds().max().x() ||
+                                  y < scan.bounds().min().y() || y > scan.bounds().max().y())) {
+          continue;
+        }
+        reach[stations[k]] = distance[k];
+      }
+    }
+  }
+  for (size_t i = 0; i < scans.size(); ++i) {
+    if (!scans[i].has_origin()) reach[i] = rule.lone_reach_m;
+  }
+  return reach;
+}
 
 double ScanAngularStep(const v1::ScanRecord& scan) {
   if (scan.columns() > 1) return 2 * kPi / static_cast<double>(scan.columns());
@@ -53,32 +107,30 @@ absl::StatusOr<DerivedLengths> DeriveLengths(const SurveyReader& survey,
     std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
     fallback_height = heights[heights.size() / 2];
   }
+  const std::vector<double> reach = StationReach(scans, record.bounds(), rule);
   double widest = 0;
+  std::vector<double> typical;  // each scan's ring spacing at half its cell's area
   for (size_t i = 0; i < scans.size(); ++i) {
     ScanSpacing& s = out.scans[i];
     if (s.scanner_height <= 0) s.scanner_height = fallback_height;
-    double nearest = std::numeric_limits<double>::infinity();
-    if (scans[i].has_origin()) {
-      for (size_t j = 0; j < scans.size(); ++j) {
-        if (j == i || !scans[j].has_origin()) continue;
-        const double d = std::hypot(scans[i].origin().x() - scans[j].origin().x(),
-                                    scans[i].origin().y() - scans[j].origin().y());
-        // Two scans from one station (a second resolution, a colour pass) share its cell.
-        if (d > 0.5) nearest = std::min(nearest, d);
-      }
-    }
-    s.reach = std::isfinite(nearest) ? 0.75 * nearest : rule.lone_reach_m;
+    s.reach = reach[i];
     const double h = s.scanner_height;
-    s.ring_spacing = (s.reach * s.reach + h * h) * s.step_rad / h;
+    s.ring_spacing = RingSpacing(s.reach, h, s.step_rad);
     widest = std::max(widest, s.ring_spacing);
+    typical.push_back(RingSpacing(s.reach / std::sqrt(2.0), h, s.step_rad));
   }
   const double radius = std::clamp(rule.ring_factor * widest, rule.min_radius, rule.max_radius);
   out.grow_radius = radius;
   out.normal_radius = std::min(radius, rule.max_normal_radius);
   out.voxel_size =
       std::clamp(RoundTo(radius / rule.radius_per_voxel, 0.0005), rule.min_voxel, rule.max_voxel);
-  out.grid_resolution =
-      std::clamp(RoundTo(radius / rule.radius_per_cell, 0.005), rule.min_cell, rule.max_cell);
+  double median = 0;
+  if (!typical.empty()) {
+    std::nth_element(typical.begin(), typical.begin() + typical.size() / 2, typical.end());
+    median = typical[typical.size() / 2];
+  }
+  out.grid_resolution = std::clamp(RoundTo(rule.ring_factor * median / rule.radius_per_cell, 0.005),
+                                   rule.min_cell, rule.max_cell);
   return out;
 }
 

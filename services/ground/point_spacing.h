@@ -16,9 +16,8 @@ namespace scanforge {
 // A scanner h above the floor with angular step ω puts its floor points on rings: at horizontal
 // distance ρ successive rings lie (ρ² + h²) ω / h apart radially (the beam meets the floor at
 // elevation atan(h / ρ)), points on a ring ρ ω apart. The region grow must step from ring to ring
-// out to the farthest floor the scan is the nearest station for, its reach: 3/4 of the distance
-// to the nearest other station (the Voronoi cell's far corners on a square grid lie at 1/√2 of
-// it), or `lone_reach_m` for a station alone.
+// out to the farthest floor the scan is the nearest station for, its reach: the farthest point
+// of its cell in the survey's footprint (StationReach).
 struct ScanSpacing {
   uint32_t scan = 0;
   std::string scan_name;
@@ -47,11 +46,14 @@ struct SpacingRule {
   double radius_per_voxel = 10;
   double min_voxel = 0.005;
   double max_voxel = 0.025;
-  // Grid cell = radius / radius_per_cell, rounded to 5 mm, within [1 cm, 5 cm].
+  // Grid cell = ring_factor × the median over the scans of the ring spacing at ρ_max / √2 (half
+  // of a station's cell lies nearer: where most of its floor is measured) / radius_per_cell,
+  // rounded to 5 mm, within [1 cm, 5 cm]. The widest ring spacing sets the grow step, but a
+  // grid that coarse would blur the joints and gutters measured densely everywhere else.
   double radius_per_cell = 8;
   double min_cell = 0.01;
   double max_cell = 0.05;
-  double lone_reach_m = 8;
+  double lone_reach_m = 8;        // a scan without an origin, or a survey without bounds
   double default_height_m = 1.5;  // when no scan has a virtual point
 };
 
@@ -64,6 +66,16 @@ struct DerivedLengths {
   double grid_resolution = 0.01;
   std::vector<ScanSpacing> scans;
 };
+
+// Each scan's reach ρ_max: the farthest point of the survey's footprint `bounds` (x, y) that the
+// scan is the nearest station for (scans of one station share its cell), within the scan's own
+// bounds (a station in a side room does not reach the whole hall's box); sampled on a grid of
+// at most 200 × 200. `lone_reach_m` for a scan without an origin. The far corners of a station
+// grid's cells, the hall's corners and aisles only one station sees are what the grow must reach:
+// 3/4 of the way to the nearest station (the rule before) left a 16 × 12 m hall's corners
+// unreached.
+std::vector<double> StationReach(const std::vector<v1::ScanRecord>& scans,
+                                 const v1::BoundingBox& bounds, const SpacingRule& rule);
 
 // One scan's angular step: 2π / columns for a gridded scan (E57 grids, PTX), else from its
 // point count over the scanner's field of view (360° × 150°), which overestimates it by the

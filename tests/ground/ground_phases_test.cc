@@ -93,6 +93,38 @@ TEST(ConeVolumeTest, IntersectionOfDoubleCones) {
   EXPECT_FALSE(region.Contains(0, 3, 0.066));
 }
 
+// Stations at (2, 5) and (8, 5) in a 10 × 10 m hall, and a second scan of the first from
+// (2.1, 5): the cells meet at x = 5.05, so each reaches its half's far corners, (5.05, 0) and
+// (5.05, 10), not 3/4 of the 6 m between them. A scan of the first station that saw only x < 4
+// reaches (4, 0); a scan without an origin gets the lone reach.
+TEST(StationReachTest, FarthestPointOfEachStationsCell) {
+  auto scan = [](double x, double y, double max_x) {
+    v1::ScanRecord s;
+    s.mutable_origin()->set_x(x);
+    s.mutable_origin()->set_y(y);
+    s.mutable_bounds()->mutable_max()->set_x(max_x);
+    s.mutable_bounds()->mutable_max()->set_y(10);
+    return s;
+  };
+  v1::BoundingBox hall;
+  hall.mutable_max()->set_x(10);
+  hall.mutable_max()->set_y(10);
+  SpacingRule rule;
+  std::vector<v1::ScanRecord> scans = {scan(2, 5, 10), scan(8, 5, 10), scan(2.1, 5, 10),
+                                       scan(2, 5, 4), v1::ScanRecord()};
+  scans[4].set_point_count(10);
+  const std::vector<double> reach = StationReach(scans, hall, rule);
+  ASSERT_EQ(reach.size(), 5u);
+  const double step = std::sqrt(2) * 10.0 / 200;  // the sampling grid's diagonal
+  EXPECT_NEAR(reach[0], std::hypot(3.05, 5.0), step);
+  EXPECT_NEAR(reach[1], std::hypot(2.95, 5.0), step);
+  EXPECT_NEAR(reach[2], std::hypot(2.95, 5.0), step);
+  EXPECT_NEAR(reach[3], std::hypot(2.0, 5.0), step);
+  EXPECT_EQ(reach[4], rule.lone_reach_m);
+  // No footprint: every scan gets the lone reach.
+  EXPECT_EQ(StationReach(scans, v1::BoundingBox(), rule)[0], rule.lone_reach_m);
+}
+
 TEST(ConeVolumeTest, RampsRaiseTheBoundUpToTheirRise) {
   // One station; the floor may rise 15 % near it, but never more than I_max d + 0.3 m.
   ConeVolume volume({At(0, 0, 0)}, {.max_slope = 0.02, .floor_slope = 0.15, .ramp_rise = 0.3});
