@@ -3,8 +3,10 @@
 #include "tools/evaluate/floorplan_quality.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
+#include "absl/strings/str_cat.h"
 #include "gtest/gtest.h"
 #include "tests/testing/temp_dir.h"
 #include "tools/evaluate/ground_quality.h"
@@ -29,8 +31,11 @@ TEST_P(FloorplanQualityTest, PlanMatchesTheLayout) {
   TempDir dir;
   simulate::SurveyOptions scene = QualityScene(cell.length, cell.width, cell.step_mrad);
   scene.stations.spacing = cell.spacing;
+  // FLOORPLAN_ERROR_MAPS=DIR/ writes each cell's error map and image there, for a reviewer.
+  const char* maps = std::getenv("FLOORPLAN_ERROR_MAPS");
   absl::StatusOr<FloorplanQuality> quality =
-      EvaluateFloorplan(scene, FloorplanOptions(), dir.path());
+      EvaluateFloorplan(scene, FloorplanOptions(), dir.path(), true, 0.01,
+                        maps != nullptr ? absl::StrCat(maps, cell.name, "_") : "");
   ASSERT_TRUE(quality.ok()) << quality.status();
   ASSERT_EQ(quality->layers.size(), 1u);
   const LayerQuality& q = quality->layers[0];
