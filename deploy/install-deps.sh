@@ -12,6 +12,7 @@ packages=(
   openssl libexpat1-dev libpcl-dev libopencv-dev libembree-dev libclang-rt-14-dev
   libqhull-dev libassimp-dev
   libdxflib-dev python3-ezdxf
+  libcpp-httplib-dev libpng-dev chromium
   docker-compose python3-grpcio python3-yaml
 )
 # Node runs the independent E57 check (web-e57). A machine that already has node and npm (from

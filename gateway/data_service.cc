@@ -19,6 +19,21 @@ bool IsSha256Hex(absl::string_view hex) {
 
 }  // namespace
 
+absl::StatusOr<std::unique_ptr<BlobWriter>> NewUploadWriter(BlobStore* blobs,
+                                                            const v1::UploadHeader& header,
+                                                            int64_t max_upload_bytes) {
+  if (header.name().empty()) return absl::InvalidArgumentError("header.name: required");
+  if (!IsSha256Hex(header.sha256_hex())) {
+    return absl::InvalidArgumentError("header.sha256_hex: 64 lower-case hex digits required");
+  }
+  if (header.size_bytes() < 0) return absl::InvalidArgumentError("header.size_bytes: negative");
+  BlobExpectation expect;
+  expect.size_bytes = header.size_bytes();
+  expect.sha256_hex = header.sha256_hex();
+  expect.max_bytes = max_upload_bytes;
+  return blobs->NewWriter(header.name(), header.media_type(), expect);
+}
+
 absl::StatusOr<std::unique_ptr<BlobWriter>> DataServiceImpl::OpenWriter(
     grpc::ServerContext* context, const v1::UploadHeader& header) {
   if (header.name().empty()) return absl::InvalidArgumentError("header.name: required");
@@ -28,15 +43,7 @@ absl::StatusOr<std::unique_ptr<BlobWriter>> DataServiceImpl::OpenWriter(
                                  header.media_type());
   }
   if (absl::Status s = auth_->Check(context, Role::kOperator); !s.ok()) return s;
-  if (!IsSha256Hex(header.sha256_hex())) {
-    return absl::InvalidArgumentError("header.sha256_hex: 64 lower-case hex digits required");
-  }
-  if (header.size_bytes() < 0) return absl::InvalidArgumentError("header.size_bytes: negative");
-  BlobExpectation expect;
-  expect.size_bytes = header.size_bytes();
-  expect.sha256_hex = header.sha256_hex();
-  expect.max_bytes = max_upload_bytes_;
-  return blobs_->NewWriter(header.name(), header.media_type(), expect);
+  return NewUploadWriter(blobs_, header, max_upload_bytes_);
 }
 
 grpc::Status DataServiceImpl::Upload(grpc::ServerContext* context,

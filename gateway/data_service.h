@@ -8,6 +8,13 @@
 
 namespace scanforge {
 
+// The writer of an operator's upload (not a worker's deliverable): `header` must declare name,
+// size and SHA-256, and the blob is refused at Commit unless the bytes match them; it may not
+// exceed `max_upload_bytes`. Shared by DataService.Upload and the dashboard's chunked upload.
+absl::StatusOr<std::unique_ptr<BlobWriter>> NewUploadWriter(BlobStore* blobs,
+                                                            const v1::UploadHeader& header,
+                                                            int64_t max_upload_bytes);
+
 // Uploads of survey files, downloads of deliverables, listings. A worker writing a deliverable
 // uploads under its lease, fenced like any other store write.
 class DataServiceImpl final : public v1::DataService::Service {

@@ -103,6 +103,8 @@ absl::StatusOr<std::unique_ptr<Gateway>> Gateway::Start(const GatewayOptions& op
     });
   }
   gateway->reaper_interval_ms_ = options.reaper_interval_ms;
+  gateway->max_upload_bytes_ = options.max_upload_bytes;
+  gateway->data_dir_ = options.data_dir;
   gateway->reaper_ = std::thread([g = gateway.get()] { g->ReapLeases(); });
   spdlog::info("gateway listening on port {} (data in {}, auth {}, tls {})", gateway->port_,
                options.data_dir, gateway->tokens_.has_value() ? "on" : "OFF",

@@ -54,6 +54,12 @@ class Gateway {
   JobQueue* queue() { return queue_.get(); }
   // The store for workers running in this process.
   LocalStore* store() { return store_.get(); }
+  // What the dashboard's HTTP API (gateway/http) serves from, beside the gRPC services.
+  const Authorizer* auth() const { return auth_.get(); }
+  BlobStore* blobs() { return blobs_.get(); }
+  RocksDatabase* database() { return database_.get(); }
+  int64_t max_upload_bytes() const { return max_upload_bytes_; }
+  const std::string& data_dir() const { return data_dir_; }
 
   // Stops accepting calls, ends streams and long polls, and closes the database.
   void Shutdown();
@@ -76,6 +82,8 @@ class Gateway {
   std::unique_ptr<RpcForwarder> forwarder_;
   std::unique_ptr<grpc::Server> server_;
   int port_ = 0;
+  int64_t max_upload_bytes_ = 0;
+  std::string data_dir_;
   int64_t reaper_interval_ms_ = 200;
   absl::Notification stop_;
   std::thread reaper_;

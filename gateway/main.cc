@@ -4,6 +4,7 @@
 #include "common/util/atomic_file.h"
 #include "common/util/signals.h"
 #include "gateway/gateway_flags.h"
+#include "gateway/http/dashboard_flags.h"
 #include "services/all_services.h"
 #include "services/ground/adapter/ground_floor_source.h"
 #include "spdlog/spdlog.h"
@@ -18,6 +19,9 @@ int main(int argc, char** argv) {
        .usage = "--tokens_file=FILE [--data_dir=DIR] [--listen=HOST:PORT] [flags]",
        .example = "scanforge-gateway --tokens_file=/etc/scanforge/tokens --data_dir=/var/lib/sf"});
   scanforge::AddGatewayFlags(flags, &options);
+  scanforge::http::DashboardOptions dashboard_options;
+  std::string http_port_file;
+  scanforge::http::AddDashboardFlags(flags, &dashboard_options, &http_port_file);
   flags.Add("port_file", &port_file,
             "Write the port served on to this file once listening (for scripts and tests).");
   const scanforge::cli::ParsedCommandLine line = flags.Parse(argc, argv);
@@ -36,6 +40,12 @@ int main(int argc, char** argv) {
     spdlog::critical("gateway: {}", gateway.status().ToString());
     return 1;
   }
+  absl::StatusOr<std::unique_ptr<scanforge::http::Dashboard>> dashboard =
+      scanforge::http::StartDashboard(gateway->get(), dashboard_options, http_port_file);
+  if (!dashboard.ok()) {
+    spdlog::critical("dashboard: {}", dashboard.status().ToString());
+    return 1;
+  }
   if (!port_file.empty()) {
     absl::Status written =
         scanforge::WriteFileAtomically(port_file, absl::StrCat((*gateway)->port(), "\n"), 0644);
@@ -46,6 +56,7 @@ int main(int argc, char** argv) {
   }
   scanforge::WaitForTerminationSignal();
   spdlog::info("gateway: shutting down");
+  if (*dashboard != nullptr) (*dashboard)->Shutdown();
   (*gateway)->Shutdown();
   return 0;
 }

@@ -11,5 +11,5 @@ foreach(file ${service_cmake_files})
 endforeach()
 
 get_property(adapters GLOBAL PROPERTY SCANFORGE_SERVICE_ADAPTERS)
-add_library(scanforge_services STATIC all_services.cc)
+add_library(scanforge_services STATIC all_services.cc job_params.cc pipeline_plan.cc)
 target_link_libraries(scanforge_services PUBLIC scanforge_jobs ${adapters})

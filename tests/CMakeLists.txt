@@ -88,3 +88,8 @@ add_test(NAME clean.cli_and_export
           ${CMAKE_CURRENT_SOURCE_DIR}/formats/e57/web-e57
           ${CMAKE_CURRENT_SOURCE_DIR}/formats/e57/validate_with_web_e57.mjs)
 set_tests_properties(clean.cli_and_export PROPERTIES TIMEOUT 300)
+
+# The dashboard's JSON API on a real gateway and HTTP port (gateway/http).
+add_executable(dashboard_api_test gateway/dashboard_api_test.cc)
+target_link_libraries(dashboard_api_test PRIVATE scanforge_dashboard GTest::gtest_main)
+gtest_discover_tests(dashboard_api_test TEST_PREFIX dashboard. DISCOVERY_TIMEOUT 60)

@@ -21,10 +21,11 @@ input="$data/demo-input"
 port_file="$data/demo.port"
 log="$data/demo-serve.log"
 mkdir -p "$input"
-rm -f "$port_file"
+rm -f "$port_file" "$data/demo.http_port"
 
 echo "== starting scanforge serve (log: $log)"
-"$cli" serve --data_dir="$data" --listen=127.0.0.1:0 --port_file="$port_file" >"$log" 2>&1 &
+"$cli" serve --data_dir="$data" --listen=127.0.0.1:0 --port_file="$port_file" \
+  --http_listen=127.0.0.1:0 --http_port_file="$data/demo.http_port" >"$log" 2>&1 &
 server=$!
 # On any failure, stop the server too; its log usually says why.
 on_exit() {
@@ -56,6 +57,7 @@ fi
 # serve creates the tokens on first run; the operator's may upload and submit.
 client=(--gateway="127.0.0.1:$(cat "$port_file")" --token_file="$data/operator.token")
 "$cli" health --gateway="127.0.0.1:$(cat "$port_file")"
+echo "== dashboard: http://127.0.0.1:$(cat "$data/demo.http_port")/ (sign in with $data/operator.token)"
 
 echo "== simulating a 16 x 12 m warehouse survey into $input"
 "$cli" simulate --out="$input/sim" --hall=16x12 --station_spacing=6 --step_mrad=5 --format=e57

@@ -2,6 +2,7 @@
 #define SCANFORGE_COMMON_JOBS_SERVICE_REGISTRY_H_
 
 #include <google/protobuf/descriptor.h>
+#include <google/protobuf/message.h>
 
 #include <functional>
 #include <memory>
@@ -33,7 +34,18 @@ struct JobKind {
   // scanforge/v1/options.proto). The CLI, `submit --params` and the dashboard read it.
   const google::protobuf::Descriptor* params = nullptr;
   JobHandler run;
+  // Checks params (a message of type `params`) as the handler reads them, so that a submission
+  // through the dashboard is refused at once, naming the field, rather than failing later as a
+  // job. nullptr: no check beyond the params' type.
+  absl::Status (*check_params)(const google::protobuf::Message& params) = nullptr;
 };
+
+// A JobKind::check_params from the service's own `FromParams(const P&)` (the function its
+// handler reads the params with).
+template <typename P, auto FromParams>
+absl::Status CheckParamsWith(const google::protobuf::Message& params) {
+  return FromParams(static_cast<const P&>(params)).status();
+}
 
 // A service's command of the `scanforge` CLI, run offline on local files or a data directory.
 // `run` takes the arguments after the command name, argv[0] = "scanforge <name>", and returns the

@@ -19,13 +19,12 @@ std::string Digest(absl::string_view token) {
   return digest;
 }
 
-// Operators can do what viewers can; workers can read like viewers.
+}  // namespace
+
 bool Allows(Role have, Role needed) {
   if (have == needed) return true;
   return needed == Role::kViewer;
 }
-
-}  // namespace
 
 absl::StatusOr<Role> ParseRole(absl::string_view name) {
   if (name == "viewer") return Role::kViewer;
@@ -90,17 +89,27 @@ absl::Status Authorizer::Check(const grpc::ServerContextBase* context, Role need
   if (it == metadata.end()) {
     return absl::UnauthenticatedError("missing 'authorization: Bearer <token>' metadata");
   }
-  absl::string_view value(it->second.data(), it->second.size());
+  return CheckAuthorization(absl::string_view(it->second.data(), it->second.size()), needed)
+      .status();
+}
+
+absl::StatusOr<Role> Authorizer::CheckAuthorization(absl::string_view value, Role needed) const {
+  if (tokens_ == nullptr) return needed;
   constexpr absl::string_view kBearer = "Bearer ";
   if (!absl::StartsWith(value, kBearer)) {
     return absl::UnauthenticatedError("authorization metadata is not a Bearer token");
   }
-  absl::StatusOr<Role> role = tokens_->Lookup(value.substr(kBearer.size()));
+  return CheckToken(value.substr(kBearer.size()), needed);
+}
+
+absl::StatusOr<Role> Authorizer::CheckToken(absl::string_view token, Role needed) const {
+  if (tokens_ == nullptr) return needed;
+  absl::StatusOr<Role> role = tokens_->Lookup(token);
   if (!role.ok()) return absl::UnauthenticatedError("unknown bearer token");
   if (!Allows(*role, needed)) {
     return absl::PermissionDeniedError("the token's role may not make this call");
   }
-  return absl::OkStatus();
+  return role;
 }
 
 }  // namespace scanforge

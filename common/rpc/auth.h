@@ -18,6 +18,10 @@ enum class Role { kViewer, kOperator, kWorker };
 
 absl::StatusOr<Role> ParseRole(absl::string_view name);
 
+// Whether a token of role `have` may make a call that needs `needed`: operators can do what
+// viewers can; workers can read like viewers.
+bool Allows(Role have, Role needed);
+
 // The tokens a gateway accepts. Tokens are kept only as SHA-256 digests and every lookup compares
 // against all of them in constant time, so neither timing nor memory reveals a token.
 class TokenTable {
@@ -48,6 +52,13 @@ class Authorizer {
   // make the call.
   // Any server context: the sync services' and the callback API's (the gateway's forwarder).
   absl::Status Check(const grpc::ServerContextBase* context, Role needed) const;
+  // The same check of an `authorization` value ("Bearer <token>"), for the dashboard's HTTP
+  // API; returns the token's role (`needed` when every call is allowed).
+  absl::StatusOr<Role> CheckAuthorization(absl::string_view value, Role needed) const;
+  // The same check of a bare token (a dashboard session signed in with it).
+  absl::StatusOr<Role> CheckToken(absl::string_view token, Role needed) const;
+  // Whether calls are checked at all (not --insecure_no_auth).
+  bool enabled() const { return tokens_ != nullptr; }
 
  private:
   const TokenTable* tokens_;

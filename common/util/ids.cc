@@ -1,6 +1,9 @@
 #include "common/util/ids.h"
 
+#include <fstream>
+
 #include "absl/random/random.h"
+#include "absl/strings/escaping.h"
 #include "absl/strings/str_format.h"
 #include "absl/synchronization/mutex.h"
 
@@ -15,6 +18,15 @@ std::string NewSortableId(absl::string_view prefix, int64_t now_ms) {
     random = absl::Uniform<uint32_t>(*gen);
   }
   return absl::StrFormat("%s%012x%08x", prefix, now_ms, random);
+}
+
+absl::StatusOr<std::string> RandomSecretHex() {
+  std::ifstream urandom("/dev/urandom", std::ios::binary);
+  char bytes[16];
+  if (!urandom.read(bytes, sizeof(bytes))) {
+    return absl::InternalError("cannot read /dev/urandom for a new secret");
+  }
+  return absl::BytesToHexString(absl::string_view(bytes, sizeof(bytes)));
 }
 
 }  // namespace scanforge

@@ -16,7 +16,7 @@ cd "$work"
 
 "$bin" simulate --out=sim --hall=16x10 --layout=empty --ramp_rise=0 --step_mrad=6 --format=e57 \
   >/dev/null 2>&1
-"$bin" serve --data_dir=data --listen=127.0.0.1:0 --port_file=port >serve.log 2>&1 &
+"$bin" serve --data_dir=data --listen=127.0.0.1:0 --http_listen=127.0.0.1:0 --port_file=port >serve.log 2>&1 &
 server=$!
 for _ in $(seq 200); do [[ -s port ]] && break; sleep 0.1; done
 [[ -s port ]] || { echo "FAIL: serve wrote no port"; cat serve.log; exit 1; }

@@ -74,7 +74,8 @@ void Cluster::StartGateway(std::vector<std::string> extra_args) {
   if (!extra_args.empty() || gateway_starts_ == 0) gateway_args_ = std::move(extra_args);
   const std::string port_file = absl::StrCat(dir_.path(), "/port-", ++gateway_starts_);
   std::vector<std::string> args = {"--listen=127.0.0.1:0", "--data_dir=" + dir_.path() + "/data",
-                                   "--tokens_file=" + tokens_file_, "--port_file=" + port_file};
+                                   "--tokens_file=" + tokens_file_, "--port_file=" + port_file,
+                                   "--http_listen=127.0.0.1:0"};
   args.insert(args.end(), gateway_args_.begin(), gateway_args_.end());
   gateway_ = std::make_unique<Process>(SCANFORGE_GATEWAY_BIN, args, dir_.path() + "/gateway.log");
   const absl::Time give_up = absl::Now() + absl::Seconds(30);

@@ -29,7 +29,8 @@ def main():
         port_file = os.path.join(tmp, "port")
         gateway = subprocess.Popen(
             [gateway_binary, "--listen=127.0.0.1:0", f"--data_dir={tmp}/data",
-             f"--tokens_file={tokens}", f"--port_file={port_file}"],
+             f"--tokens_file={tokens}", f"--port_file={port_file}",
+             "--http_listen=127.0.0.1:0"],
             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         try:
             deadline = time.time() + 30

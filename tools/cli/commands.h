@@ -17,6 +17,7 @@ int RunCancelCommand(int argc, char** argv);
 int RunHealthCommand(int argc, char** argv);
 int RunExportCommand(int argc, char** argv);
 int RunCleanCommand(int argc, char** argv);
+int RunProcessCommand(int argc, char** argv);
 
 }  // namespace scanforge::cli
 

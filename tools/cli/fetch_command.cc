@@ -12,57 +12,18 @@
 #include "tools/cli/commands.h"
 #include "tools/cli/connection.h"
 #include "tools/cli/job_format.h"
+#include "tools/cli/job_results.h"
 
 namespace scanforge::cli {
 namespace {
 
 constexpr char kCommand[] = "fetch";
 
-// Result names come from the gateway; one that could leave --out is refused.
-absl::Status CheckResultName(const std::string& name) {
-  if (name.empty() || name == "." || absl::StrContains(name, "/") ||
-      absl::StrContains(name, "..")) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("refusing result name '", name, "': it could point outside --out"));
-  }
-  return absl::OkStatus();
-}
-
-absl::StatusOr<v1::Job> GetJob(const Connection& connection, const std::string& id) {
-  std::unique_ptr<v1::JobService::Stub> stub = v1::JobService::NewStub(connection.channel());
-  grpc::ClientContext context;
-  connection.PrepareUnary(&context);
-  v1::GetJobRequest request;
-  request.set_id(id);
-  v1::Job job;
-  if (absl::Status s = connection.Check(stub->Get(&context, request, &job)); !s.ok()) return s;
-  return job;
-}
-
 int FetchResults(const Connection& connection, const std::string& job_id, const std::string& dir) {
-  absl::StatusOr<v1::Job> job = GetJob(connection, job_id);
-  if (!job.ok()) return Fail(kCommand, job.status());
-  if (job->state() != v1::SUCCEEDED) {
-    return Fail(kCommand, absl::FailedPreconditionError(
-                              absl::StrCat("job ", job_id, " is ", StateName(job->state()),
-                                           "; it has results once it SUCCEEDED")));
-  }
-  for (const v1::ResultRef& result : job->results()) {
-    if (absl::Status s = CheckResultName(result.name()); !s.ok()) return Fail(kCommand, s);
-  }
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error) {
-    return Fail(kCommand, absl::FailedPreconditionError(
-                              absl::StrCat("cannot create ", dir, ": ", error.message())));
-  }
-  for (const v1::ResultRef& result : job->results()) {
-    const std::string path = (std::filesystem::path(dir) / result.name()).string();
-    absl::StatusOr<v1::BlobInfo> info = DownloadBlob(connection, result.blob_id(), path);
-    if (!info.ok()) return Fail(kCommand, info.status());
-    std::printf("%s\n", path.c_str());
-  }
-  if (job->results().empty()) std::fprintf(stderr, "job %s has no results\n", job_id.c_str());
+  absl::StatusOr<std::vector<std::string>> paths = FetchJobResults(connection, job_id, dir);
+  if (!paths.ok()) return Fail(kCommand, paths.status());
+  for (const std::string& path : *paths) std::printf("%s\n", path.c_str());
+  if (paths->empty()) std::fprintf(stderr, "job %s has no results\n", job_id.c_str());
   return 0;
 }
 

@@ -12,6 +12,7 @@
 #include "tools/cli/commands.h"
 #include "tools/cli/connection.h"
 #include "tools/cli/job_format.h"
+#include "tools/cli/job_results.h"
 #include "tools/cli/table.h"
 
 namespace scanforge::cli {
@@ -50,16 +51,9 @@ std::string ProgressColumn(const v1::Job& job) {
 }
 
 int ShowJob(const Connection& connection, const std::string& id) {
-  std::unique_ptr<v1::JobService::Stub> stub = v1::JobService::NewStub(connection.channel());
-  grpc::ClientContext context;
-  connection.PrepareUnary(&context);
-  v1::GetJobRequest request;
-  request.set_id(id);
-  v1::Job job;
-  if (absl::Status s = connection.Check(stub->Get(&context, request, &job)); !s.ok()) {
-    return Fail(kCommand, s);
-  }
-  absl::StatusOr<std::string> json = JobToJson(job);
+  absl::StatusOr<v1::Job> job = GetJob(connection, id);
+  if (!job.ok()) return Fail(kCommand, job.status());
+  absl::StatusOr<std::string> json = JobToJson(*job);
   if (!json.ok()) return Fail(kCommand, json.status());
   std::fputs(json->c_str(), stdout);
   return 0;

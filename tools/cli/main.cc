@@ -33,6 +33,8 @@ std::vector<Command> Commands() {
        scanforge::cli::RunFetchCommand},
       {"cancel", "cancel jobs", scanforge::cli::RunCancelCommand},
       {"health", "check that a gateway is serving", scanforge::cli::RunHealthCommand},
+      {"process", "upload files and run the pipeline on them in one step; fetch the results",
+       scanforge::cli::RunProcessCommand},
   };
   for (const scanforge::ServiceDefinition& service : scanforge::AllServices().services()) {
     if (service.command.has_value()) {

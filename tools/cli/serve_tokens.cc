@@ -4,24 +4,11 @@
 #include <fstream>
 
 #include "absl/status/status.h"
-#include "absl/strings/escaping.h"
 #include "absl/strings/str_cat.h"
 #include "common/util/atomic_file.h"
+#include "common/util/ids.h"
 
 namespace scanforge::cli {
-namespace {
-
-// 128 bits from the kernel's CSPRNG, as 32 hex digits.
-absl::StatusOr<std::string> RandomToken() {
-  std::ifstream urandom("/dev/urandom", std::ios::binary);
-  char bytes[16];
-  if (!urandom.read(bytes, sizeof(bytes))) {
-    return absl::InternalError("cannot read /dev/urandom for a new token");
-  }
-  return absl::BytesToHexString(absl::string_view(bytes, sizeof(bytes)));
-}
-
-}  // namespace
 
 absl::StatusOr<ServeTokens> EnsureServeTokens(const std::string& data_dir) {
   ServeTokens tokens;
@@ -44,7 +31,7 @@ absl::StatusOr<ServeTokens> EnsureServeTokens(const std::string& data_dir) {
   std::string table = "# Bearer tokens of this scanforge server: <role> <token>.\n";
   std::string operator_token;
   for (const char* role : {"operator", "viewer", "worker"}) {
-    absl::StatusOr<std::string> token = RandomToken();
+    absl::StatusOr<std::string> token = RandomSecretHex();
     if (!token.ok()) return token.status();
     absl::StrAppend(&table, role, " ", *token, "\n");
     if (absl::string_view(role) == "operator") operator_token = *token;

@@ -8,9 +8,9 @@
 #include "common/cli/flag_set.h"
 #include "scanforge/v1/jobs.grpc.pb.h"
 #include "services/all_services.h"
+#include "services/job_params.h"
 #include "tools/cli/commands.h"
 #include "tools/cli/connection.h"
-#include "tools/cli/job_params.h"
 #include "tools/cli/job_watcher.h"
 
 namespace scanforge::cli {

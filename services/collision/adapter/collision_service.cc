@@ -6,6 +6,7 @@
 #include "services/collision/adapter/collision_command.h"
 #include "services/collision/adapter/collision_job.h"
 #include "services/collision/adapter/collision_rpc.h"
+#include "services/collision/collision_options.h"
 
 namespace scanforge {
 namespace {
@@ -58,7 +59,8 @@ ServiceDefinition CollisionService() {
       .summary = "vehicles along paths against the survey: collisions, clearances, layout map",
       .kinds = {{.kind = "collision",
                  .params = v1::CollisionParams::descriptor(),
-                 .run = RunCollision}},
+                 .run = RunCollision,
+                 .check_params = CheckParamsWith<v1::CollisionParams, CollisionOptionsFromParams>}},
       .command = ServiceCommand{.name = "collision",
                                 .summary = "check vehicles along paths against a survey (offline)",
                                 .run = RunCollisionCommand},

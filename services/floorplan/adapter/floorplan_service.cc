@@ -57,17 +57,19 @@ absl::Status RunFloorplan(JobContext& context) {
 }  // namespace
 
 ServiceDefinition FloorplanService() {
-  return {.name = "floorplan",
-          .summary =
-              "2D floor plans (DXF layer per height limit), structural elements, moving "
-              "objects",
-          .kinds = {{.kind = "floorplan",
-                     .params = v1::FloorplanParams::descriptor(),
-                     .run = RunFloorplan}},
-          .command =
-              ServiceCommand{.name = "floorplan",
-                             .summary = "draw a survey's floor plan as DXF, JSON and PNG (offline)",
-                             .run = RunFloorplanCommand}};
+  return {
+      .name = "floorplan",
+      .summary =
+          "2D floor plans (DXF layer per height limit), structural elements, moving "
+          "objects",
+      .kinds = {{.kind = "floorplan",
+                 .params = v1::FloorplanParams::descriptor(),
+                 .run = RunFloorplan,
+                 .check_params = CheckParamsWith<v1::FloorplanParams, FloorplanOptionsFromParams>}},
+      .command =
+          ServiceCommand{.name = "floorplan",
+                         .summary = "draw a survey's floor plan as DXF, JSON and PNG (offline)",
+                         .run = RunFloorplanCommand}};
 }
 
 }  // namespace scanforge

@@ -34,13 +34,17 @@ absl::Status RunGround(JobContext& context) {
 }  // namespace
 
 ServiceDefinition GroundService() {
-  return {.name = "ground",
-          .summary = "floor segmentation, height grid, deviation and ground-analysis maps",
-          .kinds = {{.kind = "ground", .params = v1::GroundParams::descriptor(), .run = RunGround}},
-          .command = ServiceCommand{
-              .name = "ground",
-              .summary = "segment a survey's floor and write the ground analysis (offline)",
-              .run = RunGroundCommand}};
+  return {
+      .name = "ground",
+      .summary = "floor segmentation, height grid, deviation and ground-analysis maps",
+      .kinds = {{.kind = "ground",
+                 .params = v1::GroundParams::descriptor(),
+                 .run = RunGround,
+                 .check_params = CheckParamsWith<v1::GroundParams, GroundJobOptionsFromParams>}},
+      .command = ServiceCommand{
+          .name = "ground",
+          .summary = "segment a survey's floor and write the ground analysis (offline)",
+          .run = RunGroundCommand}};
 }
 
 }  // namespace scanforge

@@ -82,13 +82,21 @@ absl::Status RunIngest(JobContext& context) {
       .status();
 }
 
+// The origins file is read only when the job runs; its contents are checked then.
+absl::Status CheckIngestParams(const google::protobuf::Message& params) {
+  return IngestOptionsFromParams(static_cast<const v1::IngestParams&>(params), {}).status();
+}
+
 }  // namespace
 
 ServiceDefinition IngestService() {
   return {
       .name = "ingest",
       .summary = "point-cloud files (E57, PTX, LAS, PLY, PCD, XYZ) into a tiled survey",
-      .kinds = {{.kind = "ingest", .params = v1::IngestParams::descriptor(), .run = RunIngest}},
+      .kinds = {{.kind = "ingest",
+                 .params = v1::IngestParams::descriptor(),
+                 .run = RunIngest,
+                 .check_params = CheckIngestParams}},
       .command = ServiceCommand{.name = "ingest",
                                 .summary = "read point-cloud files into a tiled survey (offline)",
                                 .run = RunIngestCommand}};

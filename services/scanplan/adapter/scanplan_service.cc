@@ -72,15 +72,17 @@ absl::Status RunScanplan(JobContext& context) {
 }  // namespace
 
 ServiceDefinition ScanplanService() {
-  return {.name = "scanplan",
-          .summary = "scan station planning from a floor plan (coverage, overlap, walking order)",
-          .kinds = {{.kind = "scanplan",
-                     .params = v1::ScanplanParams::descriptor(),
-                     .run = RunScanplan}},
-          .command = ServiceCommand{
-              .name = "scanplan",
-              .summary = "plan or evaluate scanner stations on a floor plan (offline)",
-              .run = RunScanplanCommand}};
+  return {
+      .name = "scanplan",
+      .summary = "scan station planning from a floor plan (coverage, overlap, walking order)",
+      .kinds = {{.kind = "scanplan",
+                 .params = v1::ScanplanParams::descriptor(),
+                 .run = RunScanplan,
+                 .check_params = CheckParamsWith<v1::ScanplanParams, ScanplanOptionsFromParams>}},
+      .command =
+          ServiceCommand{.name = "scanplan",
+                         .summary = "plan or evaluate scanner stations on a floor plan (offline)",
+                         .run = RunScanplanCommand}};
 }
 
 }  // namespace scanforge

@@ -1,0 +1,124 @@
+#include "services/pipeline_plan.h"
+
+#include <google/protobuf/message.h>
+
+#include <algorithm>
+#include <memory>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+#include "scanforge/v1/ingest.pb.h"
+#include "services/ingest/ingest.h"
+#include "services/job_params.h"
+
+namespace scanforge {
+namespace {
+
+// `params` (an Any of a message with a survey_id field) with survey_id set.
+absl::Status SetSurveyId(google::protobuf::Any& params, const std::string& kind,
+                         const std::string& survey_id) {
+  google::protobuf::Any with_type = params;
+  if (with_type.type_url().empty()) {
+    // The kind's params at their defaults.
+    absl::StatusOr<google::protobuf::Any> empty = ParamsFromJson(kind, "{}", "params");
+    if (!empty.ok()) return empty.status();
+    with_type = *std::move(empty);
+  }
+  const google::protobuf::Descriptor* type =
+      google::protobuf::DescriptorPool::generated_pool()->FindMessageTypeByName(
+          std::string(with_type.type_url().substr(with_type.type_url().rfind('/') + 1)));
+  if (type == nullptr) return absl::InvalidArgumentError(absl::StrCat(kind, ": unknown params"));
+  std::unique_ptr<google::protobuf::Message> message(
+      google::protobuf::MessageFactory::generated_factory()->GetPrototype(type)->New());
+  if (!with_type.UnpackTo(message.get())) {
+    return absl::InvalidArgumentError(absl::StrCat(kind, ": params do not parse"));
+  }
+  const google::protobuf::FieldDescriptor* field = type->FindFieldByName("survey_id");
+  if (field == nullptr || field->type() != google::protobuf::FieldDescriptor::TYPE_STRING) {
+    return absl::InvalidArgumentError(absl::StrCat(kind, ": params have no survey_id"));
+  }
+  message->GetReflection()->SetString(message.get(), field, survey_id);
+  params.PackFrom(*message);
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+const std::vector<std::string>& PipelineDeliverables() {
+  static const std::vector<std::string>* kinds =
+      new std::vector<std::string>{"ground", "floorplan"};
+  return *kinds;
+}
+
+absl::StatusOr<PipelinePlan> PlanPipeline(const PipelineInput& input) {
+  if (input.blob_ids.empty()) return absl::InvalidArgumentError("blob_ids: at least one file");
+  if (input.sha256_hex.size() != input.blob_ids.size()) {
+    return absl::InvalidArgumentError("sha256_hex: one digest per blob");
+  }
+  const std::vector<std::string>& known = PipelineDeliverables();
+  for (const std::string& kind : input.deliverables) {
+    if (std::find(known.begin(), known.end(), kind) == known.end()) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "deliverables: unknown '", kind, "' (known: ", absl::StrJoin(known, ", "), ")"));
+    }
+  }
+  v1::IngestParams ingest;
+  for (const std::string& id : input.blob_ids) ingest.add_blob_ids(id);
+  ingest.set_name(input.name);
+  ingest.set_tile_size(input.tile_size);
+  absl::StatusOr<IngestOptions> options = IngestOptionsFromParams(ingest, {});
+  if (!options.ok()) return options.status();
+
+  PipelinePlan plan;
+  plan.survey_id = SurveyIdFor(input.sha256_hex, *options);
+  PlannedJob& first = plan.jobs.emplace_back();
+  first.request.set_kind("ingest");
+  first.request.mutable_params()->PackFrom(ingest);
+  // The pipeline's jobs follow the order of PipelineDeliverables, whatever order they came in.
+  std::optional<size_t> ground;
+  for (const std::string& kind : known) {
+    if (std::find(input.deliverables.begin(), input.deliverables.end(), kind) ==
+        input.deliverables.end()) {
+      continue;
+    }
+    PlannedJob job;
+    job.request.set_kind(kind);
+    job.request.set_survey_id(plan.survey_id);
+    if (auto json = input.params_json.find(kind); json != input.params_json.end()) {
+      absl::StatusOr<google::protobuf::Any> params =
+          ParamsFromJson(kind, json->second, absl::StrCat("params.", kind));
+      if (!params.ok()) return params.status();
+      *job.request.mutable_params() = *std::move(params);
+    }
+    if (absl::Status s = SetSurveyId(*job.request.mutable_params(), kind, plan.survey_id);
+        !s.ok()) {
+      return s;
+    }
+    if (absl::Status s = CheckJobParams(kind, job.request.params(), absl::StrCat("params.", kind));
+        !s.ok()) {
+      return s;
+    }
+    job.depends_on.push_back(0);
+    if (kind == "floorplan" && ground.has_value()) job.depends_on.push_back(*ground);
+    if (kind == "ground") ground = plan.jobs.size();
+    plan.jobs.push_back(std::move(job));
+  }
+  return plan;
+}
+
+absl::StatusOr<std::vector<v1::Job>> SubmitPlan(const PipelinePlan& plan, const SubmitFn& submit) {
+  std::vector<v1::Job> jobs;
+  for (const PlannedJob& planned : plan.jobs) {
+    v1::SubmitJobRequest request = planned.request;
+    for (size_t dependency : planned.depends_on) request.add_depends_on(jobs[dependency].id());
+    absl::StatusOr<v1::Job> job = submit(request);
+    if (!job.ok()) {
+      return absl::Status(job.status().code(),
+                          absl::StrCat(request.kind(), " job: ", job.status().message()));
+    }
+    jobs.push_back(*std::move(job));
+  }
+  return jobs;
+}
+
+}  // namespace scanforge

@@ -1,0 +1,84 @@
+// The submit form of the jobs page, generated from GET /api/kinds: one field per param of the
+// chosen kind with its default, unit and doc. Values are checked by the gateway with the same
+// parsing the job uses; a refusal marks the field it names.
+import { api, element } from './api.js';
+
+let kinds = [];
+
+function input(param) {
+  const name = `param-${param.name}`;
+  const label = `${param.name}${param.unit ? ` (${param.unit.toLowerCase()})` : ''}`;
+  const hint = `${param.default !== '' ? `default ${param.default}. ` : ''}${param.doc}`;
+  if (param.type === 'boolean' && !param.repeated) {
+    return element('label', { title: hint }, element('input', { type: 'checkbox', name, 'data-param': param.name }),
+                   ` ${label}`);
+  }
+  // Text, not number inputs: a bad value goes to the gateway, whose message names the field.
+  return element('label', { title: hint }, `${label} `,
+    element('input', { type: 'text', name, 'data-param': param.name, placeholder: param.default,
+                       value: param.default, size: '14' }),
+    element('small', { text: ` ${param.doc}` }));
+}
+
+function showParams() {
+  const kind = kinds.find((k) => k.kind === document.getElementById('submit-kind').value);
+  const fields = document.getElementById('params-fields');
+  fields.replaceChildren(...(kind ? kind.params : [])
+      .filter((p) => !p.hidden && p.name !== 'survey_id').map(input));
+}
+
+function valueOf(param, field) {
+  if (param.type === 'boolean' && !param.repeated) return field.checked;
+  const text = field.value.trim();
+  const one = (part) => {
+    if (param.type !== 'number' && param.type !== 'integer') return part;
+    return part !== '' && !Number.isNaN(Number(part)) ? Number(part) : part;
+  };
+  return param.repeated ? (text ? text.split(',').map((p) => one(p.trim())) : []) : one(text);
+}
+
+async function submit(event) {
+  event.preventDefault();
+  const error = document.getElementById('submit-error');
+  error.textContent = '';
+  for (const marked of document.querySelectorAll('#submit-form .invalid')) {
+    marked.classList.remove('invalid');
+  }
+  const kind = kinds.find((k) => k.kind === document.getElementById('submit-kind').value);
+  const params = {};
+  for (const param of kind.params) {
+    const field = document.querySelector(`#params-fields [data-param="${param.name}"]`);
+    if (!field) continue;
+    const value = valueOf(param, field);
+    if (value === '' || (Array.isArray(value) && value.length === 0)) continue;
+    params[param.name] = value;
+  }
+  const survey = document.getElementById('submit-survey').value;
+  if (survey && kind.params.some((p) => p.name === 'survey_id')) params.survey_id = survey;
+  const depends = document.getElementById('submit-depends').value.split(',')
+      .map((id) => id.trim()).filter(Boolean);
+  try {
+    await api('/api/jobs', {
+      method: 'POST',
+      json: { kind: kind.kind, params, survey_id: survey, depends_on: depends },
+    });
+  } catch (e) {
+    error.textContent = e.message;
+    const name = e.field.replace(/^params\./, '');
+    const field = document.querySelector(`#params-fields [data-param="${name}"]`);
+    if (field) field.classList.add('invalid');
+  }
+}
+
+export async function paramsForm() {
+  ({ kinds } = await api('/api/kinds'));
+  const select = document.getElementById('submit-kind');
+  select.replaceChildren(...kinds.filter((k) => k.kind !== 'checksum')
+      .map((k) => element('option', { value: k.kind, text: `${k.kind}: ${k.summary}` })));
+  select.addEventListener('change', showParams);
+  const { surveys } = await api('/api/surveys');
+  document.getElementById('submit-survey').replaceChildren(element('option', { value: '', text: '(none)' }),
+    ...surveys.map((s) => element('option', { value: s.id, text: `${s.id} ${s.name}` })));
+  document.getElementById('submit-form').addEventListener('submit', submit);
+  showParams();
+}

@@ -1,0 +1,108 @@
+// The surveys page: the list (scans, points, extent), and the upload form that sends files in
+// resumable chunks and then runs the whole pipeline on them in one step (POST /api/pipeline).
+import { api, element, formatBytes } from './api.js';
+import { uploadFile } from './upload.js';
+
+let files = [];
+
+function extent(bounds) {
+  if (!bounds || !bounds.min || !bounds.max) return '';
+  const d = (axis) => (bounds.max[axis] - bounds.min[axis]).toFixed(1);
+  return `${d('x')} × ${d('y')} × ${d('z')}`;
+}
+
+async function listSurveys() {
+  const { surveys } = await api('/api/surveys');
+  const body = document.querySelector('#survey-table tbody');
+  body.replaceChildren(...surveys.map((survey) => element('tr', { 'data-survey': survey.id },
+    element('td', {}, element('a', { href: `#results/${survey.id}`, text: survey.id })),
+    element('td', { text: survey.name }),
+    element('td', { class: 'num', text: survey.scan_count }),
+    element('td', { class: 'num', text: Number(survey.point_count).toLocaleString('en') }),
+    element('td', { text: extent(survey.bounds) }),
+    element('td', { text: new Date(Number(survey.created_ms)).toLocaleString() }))));
+}
+
+function showFiles() {
+  document.getElementById('upload-list').replaceChildren(...files.map((file, i) =>
+    element('li', { 'data-file': i },
+      `${file.name} (${formatBytes(file.size)}) `,
+      element('progress', { max: '1', value: '0' }),
+      element('span', { class: 'upload-note' }))));
+}
+
+function report(i, phase, fraction, note) {
+  const item = document.querySelector(`#upload-list li[data-file="${i}"]`);
+  if (!item) return;
+  const bar = item.querySelector('progress');
+  bar.value = phase === 'hashing' ? 0 : fraction;
+  bar.dataset.phase = phase;
+  item.querySelector('.upload-note').textContent =
+      ` ${phase} ${Math.round(fraction * 100)} % ${note || ''}`;
+}
+
+function heights() {
+  const text = document.getElementById('pipeline-heights').value.trim();
+  return text ? text.split(',').map((h) => Number(h.trim())) : [];
+}
+
+async function uploadAndRun(event) {
+  event.preventDefault();
+  const error = document.getElementById('upload-error');
+  error.textContent = '';
+  if (files.length === 0) {
+    error.textContent = 'Choose or drop the survey files first.';
+    return;
+  }
+  const button = document.getElementById('upload-start');
+  button.disabled = true;
+  try {
+    const blobs = [];
+    for (let i = 0; i < files.length; i++) {
+      blobs.push(await uploadFile(files[i], (phase, f, note) => report(i, phase, f, note)));
+      report(i, 'stored', 1, blobs[i].id);
+    }
+    const deliverables = [...document.querySelectorAll('input[name=deliverable]:checked')]
+        .map((box) => box.value);
+    const result = await api('/api/pipeline', {
+      method: 'POST',
+      json: {
+        blob_ids: blobs.map((blob) => blob.id),
+        name: document.getElementById('pipeline-name').value,
+        deliverables,
+        params: { floorplan: { height_limits: heights() } },
+      },
+    });
+    files = [];
+    location.hash = `#jobs/${result.survey_id}`;
+  } catch (e) {
+    error.textContent = e.field ? `${e.field}: ${e.message}` : e.message;
+  } finally {
+    button.disabled = false;
+  }
+}
+
+let wired = false;
+function wire() {
+  if (wired) return;
+  wired = true;
+  const zone = document.getElementById('drop-zone');
+  zone.addEventListener('dragover', (e) => { e.preventDefault(); zone.classList.add('over'); });
+  zone.addEventListener('dragleave', () => zone.classList.remove('over'));
+  zone.addEventListener('drop', (e) => {
+    e.preventDefault();
+    zone.classList.remove('over');
+    files = [...e.dataTransfer.files];
+    showFiles();
+  });
+  document.getElementById('upload-files').addEventListener('change', (e) => {
+    files = [...e.target.files];
+    showFiles();
+  });
+  document.getElementById('upload-form').addEventListener('submit', uploadAndRun);
+}
+
+export async function showSurveys() {
+  wire();
+  await listSurveys();
+}
