@@ -80,6 +80,7 @@ add_subdirectory(ground)
 add_subdirectory(floorplan)
 add_subdirectory(collision)
 add_subdirectory(scanplan)
+add_subdirectory(web)
 
 # `scanforge clean` and `scanforge export` of a cleaned survey, offline; the E57 read back by
 # web-e57 (see tests/formats/e57).
@@ -90,6 +91,6 @@ add_test(NAME clean.cli_and_export
 set_tests_properties(clean.cli_and_export PROPERTIES TIMEOUT 300)
 
 # The dashboard's JSON API on a real gateway and HTTP port (gateway/http).
-add_executable(dashboard_api_test gateway/dashboard_api_test.cc)
+add_executable(dashboard_api_test gateway/dashboard_api_test.cc gateway/tile_pyramid_test.cc)
 target_link_libraries(dashboard_api_test PRIVATE scanforge_dashboard GTest::gtest_main)
 gtest_discover_tests(dashboard_api_test TEST_PREFIX dashboard. DISCOVERY_TIMEOUT 60)

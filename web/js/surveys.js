@@ -59,8 +59,12 @@ async function uploadAndRun(event) {
   try {
     const blobs = [];
     for (let i = 0; i < files.length; i++) {
-      blobs.push(await uploadFile(files[i], (phase, f, note) => report(i, phase, f, note)));
-      report(i, 'stored', 1, blobs[i].id);
+      let last = '';
+      blobs.push(await uploadFile(files[i], (phase, f, note) => {
+        last = note || last;
+        report(i, phase, f, note);
+      }));
+      report(i, 'stored', 1, `as ${blobs[i].id} ${last}`);
     }
     const deliverables = [...document.querySelectorAll('input[name=deliverable]:checked')]
         .map((box) => box.value);
