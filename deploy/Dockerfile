@@ -43,12 +43,16 @@ RUN apt-get update -q \
       libabsl20220623 \
       libssl3 \
       libzstd1 \
+      libcpp-httplib0.11 \
+      libpng16-16 \
       ca-certificates \
  && rm -rf /var/lib/apt/lists/*
 
 COPY --from=build /build/gateway/scanforge-gateway /usr/local/bin/scanforge-gateway
 COPY --from=build /build/worker/scanforge-worker   /usr/local/bin/scanforge-worker
 COPY --from=build /build/tools/cli/scanforge       /usr/local/bin/scanforge
+# The dashboard's pages, where the binaries look for them (../share/scanforge/web).
+COPY --from=build /src/web                         /usr/local/share/scanforge/web
 
 # Fail the image build, rather than the first container start, if a shared library is missing.
 RUN if ldd /usr/local/bin/scanforge-gateway /usr/local/bin/scanforge-worker \

@@ -27,8 +27,10 @@ services:
       - --listen=0.0.0.0:50051
       - --data_dir=/data
       - --tokens_file=/run/secrets/tokens
+      - --http_listen=0.0.0.0:8080
     ports:
       - "50051:50051"
+      - "8080:8080"  # the web dashboard
     volumes:
       - scanforge-data:/data
     secrets:
