@@ -50,18 +50,24 @@ const std::vector<std::string>& PipelineDeliverables() {
   return *kinds;
 }
 
-absl::StatusOr<PipelinePlan> PlanPipeline(const PipelineInput& input) {
-  if (input.blob_ids.empty()) return absl::InvalidArgumentError("blob_ids: at least one file");
-  if (input.sha256_hex.size() != input.blob_ids.size()) {
-    return absl::InvalidArgumentError("sha256_hex: one digest per blob");
-  }
+absl::Status CheckDeliverables(const std::vector<std::string>& deliverables) {
   const std::vector<std::string>& known = PipelineDeliverables();
-  for (const std::string& kind : input.deliverables) {
+  for (const std::string& kind : deliverables) {
     if (std::find(known.begin(), known.end(), kind) == known.end()) {
       return absl::InvalidArgumentError(absl::StrCat(
           "deliverables: unknown '", kind, "' (known: ", absl::StrJoin(known, ", "), ")"));
     }
   }
+  return absl::OkStatus();
+}
+
+absl::StatusOr<PipelinePlan> PlanPipeline(const PipelineInput& input) {
+  if (input.blob_ids.empty()) return absl::InvalidArgumentError("blob_ids: at least one file");
+  if (input.sha256_hex.size() != input.blob_ids.size()) {
+    return absl::InvalidArgumentError("sha256_hex: one digest per blob");
+  }
+  if (absl::Status s = CheckDeliverables(input.deliverables); !s.ok()) return s;
+  const std::vector<std::string>& known = PipelineDeliverables();
   v1::IngestParams ingest;
   for (const std::string& id : input.blob_ids) ingest.add_blob_ids(id);
   ingest.set_name(input.name);

@@ -43,6 +43,9 @@ struct PipelinePlan {
 // ground, as the architecture orders them).
 const std::vector<std::string>& PipelineDeliverables();
 
+// INVALID_ARGUMENT "deliverables: unknown 'x' (known: ...)" for one not in the list.
+absl::Status CheckDeliverables(const std::vector<std::string>& deliverables);
+
 // INVALID_ARGUMENT naming the field for an unknown deliverable or a bad param (checked as the
 // kind's handler reads it).
 absl::StatusOr<PipelinePlan> PlanPipeline(const PipelineInput& input);

@@ -1,6 +1,8 @@
 // JobService over HTTP: GET /api/jobs (List), GET /api/jobs/ID (Get), POST /api/jobs (Submit),
 // POST /api/jobs/ID/cancel (Cancel), POST /api/jobs/ID/retry (a Submit of a finished job's
 // copy), GET /api/kinds (each kind's params, for the submit form).
+#include <google/protobuf/struct.pb.h>
+
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "gateway/http/api_context.h"
@@ -95,6 +97,14 @@ void RegisterJobApi(httplib::Server& server, ApiContext& api) {
                 *submit.mutable_depends_on() = job->depends_on();
                 submit.set_priority(job->priority());
                 submit.set_max_attempts(job->max_attempts());
+                // As on Submit: {"queue_unserved": true} queues it with no worker serving it.
+                google::protobuf::Struct body;
+                if (absl::Status s = ParseBody(request, &body); !s.ok()) {
+                  return ReplyError(response, s);
+                }
+                if (auto it = body.fields().find("queue_unserved"); it != body.fields().end()) {
+                  submit.set_queue_unserved(it->second.bool_value());
+                }
                 Submit(api, submit, response);
               }));
   server.Get("/api/kinds", Authorized(api, Role::kViewer, [](const auto&, auto& response) {

@@ -150,6 +150,34 @@ TEST_F(DashboardApiTest, ASessionWritesOnlyWithItsCsrfToken) {
   EXPECT_EQ(after->status, 401);
 }
 
+TEST_F(DashboardApiTest, AJobIsCancelledAndRetried) {
+  httplib::Result submit =
+      client_->Post("/api/jobs", Bearer(kOperator),
+                    "{\"kind\": \"checksum\", \"queue_unserved\": true}", "application/json");
+  ASSERT_TRUE(submit && submit->status == 200) << (submit ? submit->body : "no reply");
+  const google::protobuf::Struct job = Json(submit->body).fields().at("job").struct_value();
+  const std::string id = job.fields().at("id").string_value();
+  httplib::Result early = client_->Post(absl::StrCat("/api/jobs/", id, "/retry"), Bearer(kOperator),
+                                        "", "application/json");
+  ASSERT_TRUE(early);
+  EXPECT_EQ(early->status, 409) << early->body;  // only finished jobs are retried
+  httplib::Result cancel = client_->Post(absl::StrCat("/api/jobs/", id, "/cancel"),
+                                         Bearer(kOperator), "", "application/json");
+  ASSERT_TRUE(cancel);
+  EXPECT_EQ(Field(cancel, "state"), "CANCELLED") << cancel->body;
+  httplib::Result retry = client_->Post(absl::StrCat("/api/jobs/", id, "/retry"), Bearer(kOperator),
+                                        "{\"queue_unserved\": true}", "application/json");
+  ASSERT_TRUE(retry && retry->status == 200) << (retry ? retry->body : "no reply");
+  const google::protobuf::Struct reply = Json(retry->body);
+  const auto& again = reply.fields().at("job").struct_value().fields();
+  EXPECT_NE(again.at("id").string_value(), id);
+  EXPECT_EQ(again.at("kind").string_value(), "checksum");
+  EXPECT_EQ(again.at("state").string_value(), "QUEUED");
+  httplib::Result get = client_->Get(absl::StrCat("/api/jobs/", id), Bearer(kViewer));
+  ASSERT_TRUE(get);
+  EXPECT_EQ(Field(get, "state"), "CANCELLED");
+}
+
 TEST_F(DashboardApiTest, BadParamsAreRefusedNamingTheField) {
   // Out of range, as the floor plan job reads its params.
   httplib::Result range = client_->Post(

@@ -109,6 +109,14 @@ try {
     }
     return route.continue();
   });
+  // Files dropped on the zone are taken (a small one first, then the survey chosen instead).
+  await page.evaluate(() => {
+    const files = new DataTransfer();
+    files.items.add(new File(['1 2 3\n'], 'dropped.xyz'));
+    document.getElementById('drop-zone').dispatchEvent(
+      new DragEvent('drop', { dataTransfer: files, bubbles: true, cancelable: true }));
+  });
+  check((await page.textContent('#upload-list')).includes('dropped.xyz'), 'a dropped file is listed');
   await page.setInputFiles('#upload-files', survey);
   await page.fill('#pipeline-heights', '0.1,2.5');
   await shot('surveys-upload');
@@ -159,9 +167,24 @@ try {
         `the jobs are chained by depends_on (${JSON.stringify(chain)})`);
   await shot('jobs');
 
+  // The submit form refuses a bad value, naming and marking the field.
+  await page.click('#submit-panel summary');
+  await page.selectOption('#submit-kind', 'floorplan');
+  await page.selectOption('#submit-survey', surveyId);
+  await page.fill('#params-fields [data-param="threads"]', '1000');
+  await page.click('#submit-form button[type=submit]');
+  await page.waitForFunction(() => document.getElementById('submit-error').textContent !== '');
+  check((await page.textContent('#submit-error')).includes('params.threads'),
+        `a bad param is refused naming it (${await page.textContent('#submit-error')})`);
+  check(await page.$eval('#params-fields [data-param="threads"]', (f) => f.classList.contains('invalid')),
+        'the bad field is marked');
+  await shot('submit-refused');
+
   // The surveys list has it, with its scans and points.
   await page.goto(`${base}/#surveys`);
-  await page.waitForSelector(`#survey-table tr[data-survey="${surveyId}"]`);
+  await page.waitForSelector(`#survey-table tr[data-survey="${surveyId}"] img.thumbnail`);
+  const points = await page.textContent(`#survey-table tr[data-survey="${surveyId}"] td.num:nth-of-type(5)`);
+  check(Number(points.replace(/,/g, '')) > 0, `the survey is listed with its points (${points}) and a top view`);
   await shot('surveys');
 
   // The height map, from tiles only, zoomed in and out.

@@ -115,6 +115,9 @@ int RunProcessCommand(int argc, char** argv) {
   if (files.empty()) return UsageError(kCommand, "no files given");
   if (out.empty()) return UsageError(kCommand, "--out is required");
   if (workers < 1) return UsageError(kCommand, "--workers: 1 or more");
+  if (absl::Status s = CheckDeliverables(deliverables); !s.ok()) {
+    return UsageError(kCommand, absl::StrCat("--", s.message()));
+  }
   PipelineInput input;
   input.name = name;
   input.tile_size = tile_size;

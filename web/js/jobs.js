@@ -2,7 +2,7 @@
 // same events as JobService.Watch) with progress bars, cancel, retry, the dependency chain and
 // each job's detail; and the submit form generated from the kinds' params.
 import { api, element, formatBytes } from './api.js';
-import { paramsForm } from './params_form.js';
+import { paramsForm, refreshSurveys } from './params_form.js';
 
 const jobs = new Map();
 const history = new Map();  // job id -> progress lines seen on this page (its log)
@@ -123,9 +123,12 @@ export async function showJobs(session, argument = '') {
   selected = jobId || (filter && filter.startsWith('j') ? filter : '');
   if (!selected) document.getElementById('job-detail').hidden = true;
   listen();
-  if (!formBuilt && session.role === 'operator') {
-    formBuilt = true;
-    await paramsForm();
+  if (session.role === 'operator') {
+    if (!formBuilt) {
+      formBuilt = true;
+      await paramsForm();
+    }
+    await refreshSurveys();
   }
   if (selected) {
     remember(await api(`/api/jobs/${selected}`));

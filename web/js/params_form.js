@@ -76,9 +76,20 @@ export async function paramsForm() {
   select.replaceChildren(...kinds.filter((k) => k.kind !== 'checksum')
       .map((k) => element('option', { value: k.kind, text: `${k.kind}: ${k.summary}` })));
   select.addEventListener('change', showParams);
-  const { surveys } = await api('/api/surveys');
-  document.getElementById('submit-survey').replaceChildren(element('option', { value: '', text: '(none)' }),
-    ...surveys.map((s) => element('option', { value: s.id, text: `${s.id} ${s.name}` })));
   document.getElementById('submit-form').addEventListener('submit', submit);
+  // Surveys ingested since the page loaded are offered once the form is opened.
+  document.getElementById('submit-panel').addEventListener('toggle', () => {
+    refreshSurveys().catch(console.error);
+  });
   showParams();
+}
+
+// The surveys a job may be about, as they are now.
+export async function refreshSurveys() {
+  const { surveys } = await api('/api/surveys');
+  const select = document.getElementById('submit-survey');
+  const chosen = select.value;
+  select.replaceChildren(element('option', { value: '', text: '(none)' }),
+    ...surveys.map((s) => element('option', { value: s.id, text: `${s.id} ${s.name}` })));
+  select.value = chosen;
 }

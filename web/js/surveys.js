@@ -11,16 +11,30 @@ function extent(bounds) {
   return `${d('x')} × ${d('y')} × ${d('z')}`;
 }
 
+// A top view of the survey: the coarsest tile of its newest height map, once a ground job made
+// one (a single small PNG, whatever the map's size).
+async function thumbnail(surveyId, cell) {
+  const { results } = await api(`/api/surveys/${encodeURIComponent(surveyId)}/results`);
+  const map = results.filter((result) => result.name === 'height_map.png').at(-1);
+  if (!map) return;
+  const { levels } = await api(`/api/blobs/${map.blob_id}/tiles`);
+  cell.append(element('img', { class: 'thumbnail', alt: `top view of ${surveyId}`,
+                               src: `/api/blobs/${map.blob_id}/tiles/${levels - 1}/0/0.png` }));
+}
+
 async function listSurveys() {
   const { surveys } = await api('/api/surveys');
   const body = document.querySelector('#survey-table tbody');
-  body.replaceChildren(...surveys.map((survey) => element('tr', { 'data-survey': survey.id },
+  const thumbnails = surveys.map(() => element('td'));
+  body.replaceChildren(...surveys.map((survey, i) => element('tr', { 'data-survey': survey.id },
+    thumbnails[i],
     element('td', {}, element('a', { href: `#results/${survey.id}`, text: survey.id })),
     element('td', { text: survey.name }),
     element('td', { class: 'num', text: survey.scan_count }),
     element('td', { class: 'num', text: Number(survey.point_count).toLocaleString('en') }),
     element('td', { text: extent(survey.bounds) }),
     element('td', { text: new Date(Number(survey.created_ms)).toLocaleString() }))));
+  surveys.forEach((survey, i) => thumbnail(survey.id, thumbnails[i]).catch(() => {}));
 }
 
 function showFiles() {
