@@ -46,7 +46,7 @@ absl::Status SetSurveyId(google::protobuf::Any& params, const std::string& kind,
 
 const std::vector<std::string>& PipelineDeliverables() {
   static const std::vector<std::string>* kinds =
-      new std::vector<std::string>{"ground", "floorplan"};
+      new std::vector<std::string>{"ground", "floorplan", "collision"};
   return *kinds;
 }
 
@@ -87,6 +87,10 @@ absl::StatusOr<PipelinePlan> PlanPipeline(const PipelineInput& input) {
         input.deliverables.end()) {
       continue;
     }
+    if (kind == "collision" && !input.params_json.contains(kind)) {
+      return absl::InvalidArgumentError(
+          "params.collision: the vehicle and path (or a layout) to check are required");
+    }
     PlannedJob job;
     job.request.set_kind(kind);
     job.request.set_survey_id(plan.survey_id);
@@ -105,7 +109,8 @@ absl::StatusOr<PipelinePlan> PlanPipeline(const PipelineInput& input) {
       return s;
     }
     job.depends_on.push_back(0);
-    if (kind == "floorplan" && ground.has_value()) job.depends_on.push_back(*ground);
+    // The floor plan and the collision check read the floor the ground job found.
+    if (kind != "ground" && ground.has_value()) job.depends_on.push_back(*ground);
     if (kind == "ground") ground = plan.jobs.size();
     plan.jobs.push_back(std::move(job));
   }

@@ -39,8 +39,9 @@ struct PipelinePlan {
   std::vector<PlannedJob> jobs;  // the ingest first
 };
 
-// The deliverables a pipeline makes from the survey alone: "ground", "floorplan" (after the
-// ground, as the architecture orders them).
+// The deliverables a pipeline makes: "ground", then "floorplan" and "collision" (the latter
+// needs params naming the vehicle and path, or a layout), each after the ground when it is
+// chosen too, as the architecture orders them.
 const std::vector<std::string>& PipelineDeliverables();
 
 // INVALID_ARGUMENT "deliverables: unknown 'x' (known: ...)" for one not in the list.

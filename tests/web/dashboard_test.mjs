@@ -15,6 +15,7 @@ import { join, resolve } from 'node:path';
 const bin = process.env.SCANFORGE_BIN;
 const out = process.env.OUT;
 const chromiumPath = process.env.CHROMIUM || '/usr/bin/chromium';
+const source = resolve(new URL('.', import.meta.url).pathname, '../..');
 const require = createRequire(resolve(process.env.NODE_DEPS, 'package.json'));
 const { chromium } = require('playwright-core');
 
@@ -119,6 +120,10 @@ try {
   check((await page.textContent('#upload-list')).includes('dropped.xyz'), 'a dropped file is listed');
   await page.setInputFiles('#upload-files', survey);
   await page.fill('#pipeline-heights', '0.1,2.5');
+  // And a collision report of the CAD plugin example's vehicle along its path.
+  await page.check('input[name=deliverable][value=collision]');
+  await page.setInputFiles('#pipeline-vehicle', join(source, 'examples/cad_plugin/vehicle.json'));
+  await page.setInputFiles('#pipeline-path', join(source, 'examples/cad_plugin/path.json'));
   await shot('surveys-upload');
   // Every progress bar value the jobs page shows, recorded as the page sets it.
   await page.evaluate(() => {
@@ -145,7 +150,7 @@ try {
   const surveyId = decodeURIComponent(await page.evaluate(() => location.hash.split('/')[1]));
   await page.waitForSelector('#job-table tr[data-kind="floorplan"]');
   await waitFor('the pipeline', async () => page.evaluate(() =>
-    ['ingest', 'ground', 'floorplan'].every((kind) =>
+    ['ingest', 'ground', 'floorplan', 'collision'].every((kind) =>
       document.querySelector(`#job-table tr[data-kind="${kind}"]`)?.dataset.state === 'SUCCEEDED')), 150);
   const seen = await page.evaluate(() => Object.fromEntries(
     Object.entries(window.progressSeen).map(([kind, values]) => [kind, [...values].sort()])));
@@ -230,6 +235,23 @@ try {
   await page.check('#plan-layers input[data-layer="H2500"]');
   check(await shown('H2500'), 'ticking H2500 shows it again');
   await shot('floorplan');
+
+  // The collision events over the plan, the list jumping to each.
+  await page.click('#result-table tr[data-result="collisions.json"] button.view');
+  await page.waitForSelector('#plan-events li button');
+  const collisions = JSON.parse(await (await fetch(`${base}/api/blobs/${(await (await fetch(
+    `${base}/api/surveys/${surveyId}/results`, { headers: { Authorization: `Bearer ${operator}` } }))
+    .json()).results.find((r) => r.name === 'collisions.json').blob_id}/content`, {
+    headers: { Authorization: `Bearer ${operator}` } })).text());
+  const listed = await page.$$eval('#plan-events li', (items) => items.length);
+  check(collisions.events.length > 0 && listed === collisions.events.length,
+        `every collision event is listed (${listed} of ${collisions.events.length})`);
+  const before = await page.getAttribute('#plan-svg', 'viewBox');
+  await page.click('#plan-events li:nth-child(2) button');
+  check(await page.$eval('#plan-svg circle[data-event="1"]', (c) => c.classList.contains('selected')) &&
+        await page.getAttribute('#plan-svg', 'viewBox') !== before,
+        'choosing an event marks it and moves the view to it');
+  await shot('collisions');
 
   // A JSON report as tables.
   await page.click('#result-table tr[data-result="ground.json"] button.view');

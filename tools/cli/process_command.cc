@@ -3,6 +3,9 @@
 // (services/pipeline_plan.h, as the dashboard's upload form does), follows them and downloads
 // every result into DIR/<kind>/. Through a gateway (the connection flags), or embedded with
 // --data_dir: a gateway and workers in this process, on that store.
+#include <google/protobuf/struct.pb.h>
+#include <google/protobuf/util/json_util.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -80,15 +83,15 @@ int Process(const Connection& connection, const std::vector<std::string>& files,
 int RunProcessCommand(int argc, char** argv) {
   ConnectionFlags connection_flags;
   std::vector<std::string> input_files;
-  std::vector<std::string> deliverables = PipelineDeliverables();
-  std::string out, data_dir, name, ground_params, floorplan_params;
+  std::vector<std::string> deliverables = {"ground", "floorplan"};
+  std::string out, data_dir, name, ground_params, floorplan_params, vehicle_file, path_file;
   double tile_size = 0;
   int32_t workers = 2;
   FlagSet flags(
       {.name = "scanforge process",
        .summary = "uploads survey files and runs the pipeline on them in one step.",
-       .usage = "FILE... --out=DIR [--deliverables=ground,floorplan] [--data_dir=DIR | "
-                "--gateway=HOST:PORT]",
+       .usage = "FILE... --out=DIR [--deliverables=ground,floorplan,collision] "
+                "[--vehicle=FILE --path=FILE] [--data_dir=DIR | --gateway=HOST:PORT]",
        .details = absl::StrCat(
            "Ingest, then each deliverable's job on the survey it makes, chained by depends_on; "
            "the results go\nto DIR/<kind>/. Deliverables: ",
@@ -105,6 +108,8 @@ int RunProcessCommand(int argc, char** argv) {
             "Params of the ground job as JSON (its `scanforge ground` flags' names).");
   flags.Add("floorplan_params", &floorplan_params,
             "Params of the floorplan job as JSON, e.g. '{\"height_limits\": [0.1, 2.5]}'.");
+  flags.Add("vehicle", &vehicle_file, "collision: the vehicle.json to check along --path.");
+  flags.Add("path", &path_file, "collision: the path.json the vehicle drives.");
   flags.Add("data_dir", &data_dir,
             "Run embedded: a gateway and workers in this process on the store in DIR.");
   flags.Add("workers", &workers, "Embedded: jobs run at once.");
@@ -124,6 +129,20 @@ int RunProcessCommand(int argc, char** argv) {
   input.deliverables = deliverables;
   if (!ground_params.empty()) input.params_json["ground"] = ground_params;
   if (!floorplan_params.empty()) input.params_json["floorplan"] = floorplan_params;
+  if (!vehicle_file.empty() || !path_file.empty()) {
+    absl::StatusOr<std::string> vehicle = ReadFileToString(vehicle_file, "--vehicle");
+    if (!vehicle.ok()) return UsageError(kCommand, vehicle.status().message());
+    absl::StatusOr<std::string> path = ReadFileToString(path_file, "--path");
+    if (!path.ok()) return UsageError(kCommand, path.status().message());
+    google::protobuf::Struct collision;
+    (*collision.mutable_fields())["vehicle"].set_string_value(*vehicle);
+    (*collision.mutable_fields())["path"].set_string_value(*path);
+    std::string json;
+    if (!google::protobuf::util::MessageToJsonString(collision, &json).ok()) {
+      return UsageError(kCommand, "--vehicle, --path: not UTF-8 text");
+    }
+    input.params_json["collision"] = json;
+  }
 
   if (data_dir.empty()) {
     absl::StatusOr<Connection> connection = Connection::FromFlags(connection_flags);

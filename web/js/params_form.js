@@ -9,6 +9,12 @@ function input(param) {
   const name = `param-${param.name}`;
   const label = `${param.name}${param.unit ? ` (${param.unit.toLowerCase()})` : ''}`;
   const hint = `${param.default !== '' ? `default ${param.default}. ` : ''}${param.doc}`;
+  if (param.file) {
+    // The file's contents go in the field, as the CLI's flag of a file param sends them.
+    return element('label', { title: hint }, `${label} `,
+      element('input', { type: 'file', name, 'data-param': param.name }),
+      element('small', { text: ` ${param.doc}` }));
+  }
   if (param.type === 'boolean' && !param.repeated) {
     return element('label', { title: hint }, element('input', { type: 'checkbox', name, 'data-param': param.name }),
                    ` ${label}`);
@@ -27,7 +33,19 @@ function showParams() {
       .filter((p) => !p.hidden && p.name !== 'survey_id').map(input));
 }
 
-function valueOf(param, field) {
+function base64(buffer) {
+  let text = '';
+  for (const byte of new Uint8Array(buffer)) text += String.fromCharCode(byte);
+  return btoa(text);
+}
+
+async function valueOf(param, field) {
+  if (param.file) {
+    const [file] = field.files;
+    if (!file) return '';
+    // bytes fields are base64 in JSON.
+    return param.type === 'bytes' ? base64(await file.arrayBuffer()) : file.text();
+  }
   if (param.type === 'boolean' && !param.repeated) return field.checked;
   const text = field.value.trim();
   const one = (part) => {
@@ -49,7 +67,7 @@ async function submit(event) {
   for (const param of kind.params) {
     const field = document.querySelector(`#params-fields [data-param="${param.name}"]`);
     if (!field) continue;
-    const value = valueOf(param, field);
+    const value = await valueOf(param, field);
     if (value === '' || (Array.isArray(value) && value.length === 0)) continue;
     params[param.name] = value;
   }

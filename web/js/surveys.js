@@ -82,13 +82,20 @@ async function uploadAndRun(event) {
     }
     const deliverables = [...document.querySelectorAll('input[name=deliverable]:checked')]
         .map((box) => box.value);
+    const params = { floorplan: { height_limits: heights() } };
+    if (deliverables.includes('collision')) {
+      const [vehicle] = document.getElementById('pipeline-vehicle').files;
+      const [path] = document.getElementById('pipeline-path').files;
+      if (!vehicle || !path) throw new Error('Choose the vehicle.json and path.json of the collision report.');
+      params.collision = { vehicle: await vehicle.text(), path: await path.text() };
+    }
     const result = await api('/api/pipeline', {
       method: 'POST',
       json: {
         blob_ids: blobs.map((blob) => blob.id),
         name: document.getElementById('pipeline-name').value,
         deliverables,
-        params: { floorplan: { height_limits: heights() } },
+        params,
       },
     });
     files = [];
