@@ -175,6 +175,7 @@ try {
   // The submit form refuses a bad value, naming and marking the field.
   await page.click('#submit-panel summary');
   await page.selectOption('#submit-kind', 'floorplan');
+  await page.waitForSelector('#params-fields [data-param="height_limits"]');
   await page.selectOption('#submit-survey', surveyId);
   await page.fill('#params-fields [data-param="threads"]', '1000');
   await page.click('#submit-form button[type=submit]');
@@ -184,6 +185,18 @@ try {
   check(await page.$eval('#params-fields [data-param="threads"]', (f) => f.classList.contains('invalid')),
         'the bad field is marked');
   await shot('submit-refused');
+
+  // A scan plan on the floor plan's DXF, chosen among the stored files, from the same form.
+  await page.selectOption('#submit-kind', 'scanplan');
+  await page.waitForSelector('#params-fields [data-param="plan_blob_id"]');
+  const dxf = await page.$eval('#params-fields [data-param="plan_blob_id"]', (select) =>
+    [...select.options].find((o) => o.text.startsWith('floorplan.dxf')).value);
+  await page.selectOption('#params-fields [data-param="plan_blob_id"]', dxf);
+  await page.fill('#params-fields [data-param="layer"]', 'H2500');
+  await page.fill('#params-fields [data-param="cell"]', '1');
+  await page.click('#submit-form button[type=submit]');
+  await waitFor('the scan plan', async () => page.evaluate(() =>
+    document.querySelector('#job-table tr[data-kind="scanplan"]')?.dataset.state === 'SUCCEEDED'), 120);
 
   // The surveys list has it, with its scans and points.
   await page.goto(`${base}/#surveys`);
@@ -235,6 +248,16 @@ try {
   await page.check('#plan-layers input[data-layer="H2500"]');
   check(await shown('H2500'), 'ticking H2500 shows it again');
   await shot('floorplan');
+
+  // The planned stations and their walking route over the plan.
+  await page.click('#result-table tr[data-result="stations.json"] button.view');
+  await page.waitForSelector('#plan-svg g[data-layer="stations"]');
+  const stationCount = await page.$$eval('#plan-svg circle.station', (dots) => dots.length);
+  const routePoints = await page.$eval('#plan-svg g[data-layer="stations"] polyline.route',
+                                       (line) => line.getAttribute('points').split(' ').length);
+  check(stationCount > 0 && routePoints === stationCount,
+        `the stations (${stationCount}) are drawn with their route`);
+  await shot('stations');
 
   // The collision events over the plan, the list jumping to each.
   await page.click('#result-table tr[data-result="collisions.json"] button.view');

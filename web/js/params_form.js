@@ -26,11 +26,28 @@ function input(param) {
     element('small', { text: ` ${param.doc}` }));
 }
 
-function showParams() {
+// A stored file chosen for a `*_blob_id` param (hidden on the CLI, which uploads a path): the
+// blobs newest first, e.g. a floor plan's DXF for a scanplan job.
+async function blobInput(param) {
+  const { blobs } = await api('/api/blobs?page_size=1000');
+  return element('label', { title: param.doc }, `${param.name} `,
+    element('select', { name: `param-${param.name}`, 'data-param': param.name },
+      element('option', { value: '', text: '(none)' }),
+      ...blobs.reverse().map((blob) => element('option', {
+        value: blob.id, text: `${blob.name} ${blob.id}${blob.job_id ? ` (job ${blob.job_id})` : ''}` }))),
+    element('small', { text: ` ${param.doc}` }));
+}
+
+const isBlobParam = (p) => p.hidden && !p.repeated && p.name.endsWith('_blob_id');
+
+let shownFor = 0;  // the latest showParams call: an earlier one still loading blobs yields
+async function showParams() {
+  const call = ++shownFor;
   const kind = kinds.find((k) => k.kind === document.getElementById('submit-kind').value);
-  const fields = document.getElementById('params-fields');
-  fields.replaceChildren(...(kind ? kind.params : [])
-      .filter((p) => !p.hidden && p.name !== 'survey_id').map(input));
+  const params = (kind ? kind.params : []).filter((p) => p.name !== 'survey_id');
+  const fields = await Promise.all(params.filter((p) => !p.hidden || isBlobParam(p))
+      .map((p) => (isBlobParam(p) ? blobInput(p) : input(p))));
+  if (call === shownFor) document.getElementById('params-fields').replaceChildren(...fields);
 }
 
 function base64(buffer) {
@@ -47,6 +64,7 @@ async function valueOf(param, field) {
     return param.type === 'bytes' ? base64(await file.arrayBuffer()) : file.text();
   }
   if (param.type === 'boolean' && !param.repeated) return field.checked;
+  if (field.tagName === 'SELECT') return field.value;
   const text = field.value.trim();
   const one = (part) => {
     if (param.type !== 'number' && param.type !== 'integer') return part;
@@ -93,13 +111,14 @@ export async function paramsForm() {
   const select = document.getElementById('submit-kind');
   select.replaceChildren(...kinds.filter((k) => k.kind !== 'checksum')
       .map((k) => element('option', { value: k.kind, text: `${k.kind}: ${k.summary}` })));
-  select.addEventListener('change', showParams);
+  select.addEventListener('change', () => showParams().catch(console.error));
   document.getElementById('submit-form').addEventListener('submit', submit);
   // Surveys ingested since the page loaded are offered once the form is opened.
   document.getElementById('submit-panel').addEventListener('toggle', () => {
     refreshSurveys().catch(console.error);
+    showParams().catch(console.error);
   });
-  showParams();
+  await showParams();
 }
 
 // The surveys a job may be about, as they are now.
