@@ -21,3 +21,8 @@ spec:
       protocol: TCP
       # Lets meshes and ingress controllers treat the port as HTTP/2 gRPC.
       appProtocol: grpc
+    # The web dashboard (plain HTTP: terminate TLS in front of it beyond a trusted network).
+    - name: http
+      port: 8080
+      targetPort: http
+      protocol: TCP

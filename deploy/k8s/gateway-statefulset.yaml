@@ -45,12 +45,16 @@ spec:
             - --listen=0.0.0.0:50051
             - --data_dir=/data
             - --tokens_file=/run/secrets/tokens
+            - --http_listen=0.0.0.0:8080 # the web dashboard and its JSON API
             # TLS: mount a kubernetes.io/tls Secret and add
             #   --tls_cert=/run/tls/tls.crt --tls_key=/run/tls/tls.key
             # (and replace the grpc probes below, which cannot speak TLS; see README.md).
           ports:
             - name: grpc
               containerPort: 50051
+              protocol: TCP
+            - name: http
+              containerPort: 8080
               protocol: TCP
           # Native gRPC probes (grpc.health.v1, Kubernetes >= 1.24) need no token. Opening a
           # large store can take minutes, so the startup probe holds off the liveness probe

@@ -33,7 +33,8 @@ async function listSurveys() {
     element('td', { class: 'num', text: survey.scan_count }),
     element('td', { class: 'num', text: Number(survey.point_count).toLocaleString('en') }),
     element('td', { text: extent(survey.bounds) }),
-    element('td', { text: new Date(Number(survey.created_ms)).toLocaleString() }))));
+    element('td', { text: new Date(Number(survey.created_ms)).toLocaleString() }),
+    element('td', { class: 'warnings', text: (survey.warnings || []).join('\n') }))));
   surveys.forEach((survey, i) => thumbnail(survey.id, thumbnails[i]).catch(() => {}));
 }
 
