@@ -96,7 +96,7 @@ int RunProcessCommand(int argc, char** argv) {
            "Ingest, then each deliverable's job on the survey it makes, chained by depends_on; "
            "the results go\nto DIR/<kind>/. Deliverables: ",
            absl::StrJoin(PipelineDeliverables(), ", "),
-           ". With --data_dir, a gateway and workers run in this process on that store;\n"
+           ".\nWith --data_dir, a gateway and workers run in this process on that store; "
            "without, the jobs go to the gateway of the connection flags."),
        .example = "scanforge process scans/*.e57 --out=deliverables --data_dir=scanforge-data"});
   AddInputFlag(flags, &input_files);

@@ -2,7 +2,7 @@
 // #results/SURVEY. Without a session every page is the sign-in page.
 import { currentSession, signIn, signOut, whenSignedOut } from './api.js';
 import { showSurveys } from './surveys.js';
-import { showJobs, stopJobs } from './jobs.js';
+import { showJobs, startJobs, stopJobs } from './jobs.js';
 import { showResults } from './results.js';
 
 let session = null;
@@ -24,7 +24,6 @@ async function route() {
   if (!session) return showSignIn();
   const [name, ...rest] = (location.hash.slice(1) || 'surveys').split('/');
   const argument = rest.join('/');
-  if (name !== 'jobs') stopJobs();
   if (name === 'jobs') {
     showPage('jobs');
     await showJobs(session, argument);
@@ -42,6 +41,8 @@ function signedIn(newSession) {
   document.body.classList.add(`role-${session.role}`);
   document.getElementById('nav').hidden = false;
   document.getElementById('whoami').textContent = `signed in as ${session.role}`;
+  // Job events are followed from sign-in on, so the jobs page misses no change made meanwhile.
+  startJobs();
   return route();
 }
 

@@ -95,7 +95,7 @@ async function load() {
   render();
 }
 
-function listen() {
+export function startJobs() {
   if (events) return;
   events = new EventSource('/api/events');
   // Subscribed before the stream opened: loading the list now misses no change in between.
@@ -122,7 +122,8 @@ export async function showJobs(session, argument = '') {
   surveyFilter = filter && !filter.startsWith('j') ? filter : '';
   selected = jobId || (filter && filter.startsWith('j') ? filter : '');
   if (!selected) document.getElementById('job-detail').hidden = true;
-  listen();
+  startJobs();
+  render();
   if (session.role === 'operator') {
     if (!formBuilt) {
       formBuilt = true;
