@@ -1,7 +1,8 @@
 // POST /api/pipeline: uploaded files and the deliverables wanted, submitted as the chain of jobs
 // that makes them (services/pipeline_plan.h), each through JobService.Submit. Body:
 // {"blob_ids": [...], "name", "tile_size", "deliverables": ["ground", "floorplan"],
-//  "params": {"floorplan": {"height_limits": [0.1, 2.5]}}}. Reply: {"survey_id", "jobs": [...]}.
+//  "params": {"floorplan": {"height_limits": [0.1, 2.5]}}, "queue_unserved": false}.
+// Reply: {"survey_id", "jobs": [...]}.
 #include <google/protobuf/struct.pb.h>
 #include <google/protobuf/util/json_util.h>
 
@@ -67,30 +68,33 @@ absl::StatusOr<PipelineInput> InputOf(const google::protobuf::Struct& body, Blob
 }  // namespace
 
 void RegisterPipelineApi(httplib::Server& server, ApiContext& api) {
-  server.Post("/api/pipeline",
-              Authorized(api, Role::kOperator, [&api](const auto& request, auto& response) {
-                google::protobuf::Struct body;
-                if (absl::Status s = ParseBody(request, &body); !s.ok())
-                  return ReplyError(response, s);
-                absl::StatusOr<PipelineInput> input = InputOf(body, api.blobs);
-                if (!input.ok()) return ReplyError(response, input.status());
-                absl::StatusOr<PipelinePlan> plan = PlanPipeline(*input);
-                if (!plan.ok()) return ReplyError(response, plan.status());
-                absl::StatusOr<std::vector<v1::Job>> jobs = SubmitPlan(
-                    *plan, [&api](const v1::SubmitJobRequest& submit) -> absl::StatusOr<v1::Job> {
-                      grpc::ServerContext context;
-                      v1::SubmitJobResponse reply;
-                      const grpc::Status status = api.jobs->Submit(&context, &submit, &reply);
-                      if (!status.ok()) return FromGrpcStatus(status);
-                      return reply.job();
-                    });
-                if (!jobs.ok()) return ReplyError(response, jobs.status());
-                std::vector<std::string> json;
-                for (const v1::Job& job : *jobs) json.push_back(MessageJson(job));
-                ReplyJson(response,
-                          absl::StrCat("{\"survey_id\": ", JsonQuote(plan->survey_id),
-                                       ", \"jobs\": [", absl::StrJoin(json, ",\n"), "]}"));
-              }));
+  server.Post(
+      "/api/pipeline",
+      Authorized(api, Role::kOperator, [&api](const auto& request, auto& response) {
+        google::protobuf::Struct body;
+        if (absl::Status s = ParseBody(request, &body); !s.ok()) return ReplyError(response, s);
+        absl::StatusOr<PipelineInput> input = InputOf(body, api.blobs);
+        if (!input.ok()) return ReplyError(response, input.status());
+        absl::StatusOr<PipelinePlan> plan = PlanPipeline(*input);
+        if (!plan.ok()) return ReplyError(response, plan.status());
+        // As on Submit: queue the jobs even if no worker serves their kinds now.
+        const bool queue_unserved = body.fields().contains("queue_unserved") &&
+                                    body.fields().at("queue_unserved").bool_value();
+        absl::StatusOr<std::vector<v1::Job>> jobs = SubmitPlan(
+            *plan, [&api, queue_unserved](v1::SubmitJobRequest submit) -> absl::StatusOr<v1::Job> {
+              submit.set_queue_unserved(queue_unserved);
+              grpc::ServerContext context;
+              v1::SubmitJobResponse reply;
+              const grpc::Status status = api.jobs->Submit(&context, &submit, &reply);
+              if (!status.ok()) return FromGrpcStatus(status);
+              return reply.job();
+            });
+        if (!jobs.ok()) return ReplyError(response, jobs.status());
+        std::vector<std::string> json;
+        for (const v1::Job& job : *jobs) json.push_back(MessageJson(job));
+        ReplyJson(response, absl::StrCat("{\"survey_id\": ", JsonQuote(plan->survey_id),
+                                         ", \"jobs\": [", absl::StrJoin(json, ",\n"), "]}"));
+      }));
 }
 
 }  // namespace scanforge::http

@@ -178,6 +178,84 @@ TEST_F(DashboardApiTest, AJobIsCancelledAndRetried) {
   EXPECT_EQ(Field(get, "state"), "CANCELLED");
 }
 
+TEST_F(DashboardApiTest, TheEventsOfAJobEndWithItsOutcome) {
+  httplib::Result submit =
+      client_->Post("/api/jobs", Bearer(kOperator),
+                    "{\"kind\": \"checksum\", \"queue_unserved\": true}", "application/json");
+  ASSERT_TRUE(submit && submit->status == 200) << (submit ? submit->body : "no reply");
+  const google::protobuf::Struct reply = Json(submit->body);
+  const std::string id = reply.fields().at("job").struct_value().fields().at("id").string_value();
+  client_->Post(absl::StrCat("/api/jobs/", id, "/cancel"), Bearer(kOperator), "",
+                "application/json");
+  // A watch of a finished job is its state, and the stream ends, as JobService.Watch does.
+  httplib::Result events = client_->Get(absl::StrCat("/api/events?job_id=", id), Bearer(kViewer));
+  ASSERT_TRUE(events);
+  EXPECT_EQ(events->status, 200);
+  EXPECT_EQ(events->get_header_value("Content-Type"), "text/event-stream");
+  EXPECT_TRUE(absl::StartsWith(events->body, "event: job\ndata: {")) << events->body;
+  EXPECT_TRUE(absl::StrContains(events->body, "\"state\":\"CANCELLED\"")) << events->body;
+  httplib::Result anonymous = client_->Get(absl::StrCat("/api/events?job_id=", id));
+  ASSERT_TRUE(anonymous);
+  EXPECT_EQ(anonymous->status, 401);
+}
+
+TEST_F(DashboardApiTest, ThePipelineChainsItsJobsOnTheSurveyTheIngestMakes) {
+  const std::string data = "0 0 0\n1 0 0\n0 1 0\n";
+  Sha256 hash;
+  hash.Update(data);
+  httplib::Result open =
+      client_->Post("/api/uploads", Bearer(kOperator),
+                    absl::StrCat("{\"name\": \"hall.xyz\", \"size_bytes\": ", data.size(),
+                                 ", \"sha256_hex\": \"", hash.FinishHex(), "\"}"),
+                    "application/json");
+  ASSERT_TRUE(open && open->status == 200);
+  httplib::Result put =
+      client_->Put(absl::StrCat("/api/uploads/", Field(open, "upload_id"), "?offset=0"),
+                   Bearer(kOperator), data, "application/octet-stream");
+  ASSERT_TRUE(put && put->status == 200);
+  const google::protobuf::Struct stored = Json(put->body);
+  const std::string blob =
+      stored.fields().at("blob").struct_value().fields().at("id").string_value();
+
+  httplib::Result bad = client_->Post(
+      "/api/pipeline", Bearer(kOperator),
+      absl::StrCat("{\"blob_ids\": [\"", blob,
+                   "\"], \"deliverables\": [\"ground\", \"floorplan\"], ",
+                   "\"params\": {\"floorplan\": {\"threads\": 1000}}, \"queue_unserved\": true}"),
+      "application/json");
+  ASSERT_TRUE(bad);
+  EXPECT_EQ(bad->status, 400) << bad->body;
+  EXPECT_EQ(Field(bad, "field"), "params.floorplan.threads") << bad->body;
+
+  httplib::Result pipeline =
+      client_->Post("/api/pipeline", Bearer(kOperator),
+                    absl::StrCat("{\"blob_ids\": [\"", blob,
+                                 "\"], \"deliverables\": [\"floorplan\", \"ground\"], ",
+                                 "\"params\": {\"floorplan\": {\"height_limits\": [0.1, 2.5]}}, ",
+                                 "\"queue_unserved\": true}"),
+                    "application/json");
+  ASSERT_TRUE(pipeline && pipeline->status == 200) << (pipeline ? pipeline->body : "no reply");
+  const google::protobuf::Struct result = Json(pipeline->body);
+  const std::string survey = result.fields().at("survey_id").string_value();
+  const auto& jobs = result.fields().at("jobs").list_value().values();
+  ASSERT_EQ(jobs.size(), 3);
+  auto field = [&](int i, const std::string& name) -> const google::protobuf::Value& {
+    return jobs[i].struct_value().fields().at(name);
+  };
+  EXPECT_EQ(field(0, "kind").string_value(), "ingest");
+  EXPECT_EQ(field(1, "kind").string_value(), "ground");
+  EXPECT_EQ(field(2, "kind").string_value(), "floorplan");
+  // Ground after the ingest; the floor plan after both.
+  ASSERT_EQ(field(1, "depends_on").list_value().values_size(), 1);
+  EXPECT_EQ(field(1, "depends_on").list_value().values(0).string_value(),
+            field(0, "id").string_value());
+  ASSERT_EQ(field(2, "depends_on").list_value().values_size(), 2);
+  EXPECT_EQ(field(2, "depends_on").list_value().values(1).string_value(),
+            field(1, "id").string_value());
+  EXPECT_EQ(field(1, "survey_id").string_value(), survey);
+  EXPECT_EQ(field(2, "params").struct_value().fields().at("survey_id").string_value(), survey);
+}
+
 TEST_F(DashboardApiTest, BadParamsAreRefusedNamingTheField) {
   // Out of range, as the floor plan job reads its params.
   httplib::Result range = client_->Post(
