@@ -55,6 +55,7 @@ add_library(scanforge_survey STATIC
   survey/moving_voxels.cc
   survey/point_mask.cc
   survey/survey_editor.cc
+  survey/survey_results.cc
   survey/survey_reader.cc
   survey/survey_writer.cc
   survey/tile_block.cc

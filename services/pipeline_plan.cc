@@ -3,11 +3,14 @@
 #include <google/protobuf/message.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "scanforge/v1/floorplan.pb.h"
 #include "scanforge/v1/ingest.pb.h"
+#include "scanforge/v1/scanplan.pb.h"
 #include "services/ingest/ingest.h"
 #include "services/job_params.h"
 
@@ -42,11 +45,32 @@ absl::Status SetSurveyId(google::protobuf::Any& params, const std::string& kind,
   return absl::OkStatus();
 }
 
+// The scan plan of the pipeline evaluates the stations the survey was scanned from on its floor
+// plan, against the plan's tallest layer (what a scanner on its tripod sees past) unless the
+// params name one.
+absl::Status PrepareScanplan(const PlannedJob& floorplan, google::protobuf::Any& params) {
+  v1::ScanplanParams scanplan;
+  v1::FloorplanParams plan;
+  if (!params.UnpackTo(&scanplan) || !floorplan.request.params().UnpackTo(&plan)) {
+    return absl::InternalError("scanplan or floorplan params of another type");
+  }
+  scanplan.set_survey_stations(true);
+  if (scanplan.layer().empty()) {
+    double tallest = 2.5;  // FloorplanParams.height_limits' default
+    if (plan.height_limits_size() > 0) {
+      tallest = *std::max_element(plan.height_limits().begin(), plan.height_limits().end());
+    }
+    scanplan.set_layer(absl::StrCat("H", std::llround(tallest * 1000)));
+  }
+  params.PackFrom(scanplan);
+  return absl::OkStatus();
+}
+
 }  // namespace
 
 const std::vector<std::string>& PipelineDeliverables() {
   static const std::vector<std::string>* kinds =
-      new std::vector<std::string>{"ground", "floorplan", "collision"};
+      new std::vector<std::string>{"ground", "floorplan", "collision", "scanplan"};
   return *kinds;
 }
 
@@ -81,7 +105,7 @@ absl::StatusOr<PipelinePlan> PlanPipeline(const PipelineInput& input) {
   first.request.set_kind("ingest");
   first.request.mutable_params()->PackFrom(ingest);
   // The pipeline's jobs follow the order of PipelineDeliverables, whatever order they came in.
-  std::optional<size_t> ground;
+  std::optional<size_t> ground, floorplan;
   for (const std::string& kind : known) {
     if (std::find(input.deliverables.begin(), input.deliverables.end(), kind) ==
         input.deliverables.end()) {
@@ -90,6 +114,11 @@ absl::StatusOr<PipelinePlan> PlanPipeline(const PipelineInput& input) {
     if (kind == "collision" && !input.params_json.contains(kind)) {
       return absl::InvalidArgumentError(
           "params.collision: the vehicle and path (or a layout) to check are required");
+    }
+    if (kind == "scanplan" && !floorplan.has_value()) {
+      return absl::InvalidArgumentError(
+          "deliverables: scanplan evaluates the survey's stations on its floor plan; choose "
+          "floorplan too");
     }
     PlannedJob job;
     job.request.set_kind(kind);
@@ -104,14 +133,26 @@ absl::StatusOr<PipelinePlan> PlanPipeline(const PipelineInput& input) {
         !s.ok()) {
       return s;
     }
+    if (kind == "scanplan") {
+      if (absl::Status s = PrepareScanplan(plan.jobs[*floorplan], *job.request.mutable_params());
+          !s.ok()) {
+        return s;
+      }
+    }
     if (absl::Status s = CheckJobParams(kind, job.request.params(), absl::StrCat("params.", kind));
         !s.ok()) {
       return s;
     }
     job.depends_on.push_back(0);
-    // The floor plan and the collision check read the floor the ground job found.
-    if (kind != "ground" && ground.has_value()) job.depends_on.push_back(*ground);
+    // The floor plan and the collision check read the floor the ground job found; the scan
+    // plan reads the floor plan.
+    if (kind == "scanplan") {
+      job.depends_on.push_back(*floorplan);
+    } else if (kind != "ground" && ground.has_value()) {
+      job.depends_on.push_back(*ground);
+    }
     if (kind == "ground") ground = plan.jobs.size();
+    if (kind == "floorplan") floorplan = plan.jobs.size();
     plan.jobs.push_back(std::move(job));
   }
   return plan;

@@ -41,7 +41,8 @@ struct PipelinePlan {
 
 // The deliverables a pipeline makes: "ground", then "floorplan" and "collision" (the latter
 // needs params naming the vehicle and path, or a layout), each after the ground when it is
-// chosen too, as the architecture orders them.
+// chosen too, as the architecture orders them; "scanplan" after the floor plan: the evaluation
+// of the stations the survey was scanned from on the plan's tallest layer.
 const std::vector<std::string>& PipelineDeliverables();
 
 // INVALID_ARGUMENT "deliverables: unknown 'x' (known: ...)" for one not in the list.

@@ -150,7 +150,7 @@ try {
   const surveyId = decodeURIComponent(await page.evaluate(() => location.hash.split('/')[1]));
   await page.waitForSelector('#job-table tr[data-kind="floorplan"]');
   await waitFor('the pipeline', async () => page.evaluate(() =>
-    ['ingest', 'ground', 'floorplan', 'collision'].every((kind) =>
+    ['ingest', 'ground', 'floorplan', 'collision', 'scanplan'].every((kind) =>
       document.querySelector(`#job-table tr[data-kind="${kind}"]`)?.dataset.state === 'SUCCEEDED')), 150);
   const seen = await page.evaluate(() => Object.fromEntries(
     Object.entries(window.progressSeen).map(([kind, values]) => [kind, [...values].sort()])));

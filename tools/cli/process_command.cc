@@ -90,7 +90,7 @@ int RunProcessCommand(int argc, char** argv) {
   FlagSet flags(
       {.name = "scanforge process",
        .summary = "uploads survey files and runs the pipeline on them in one step.",
-       .usage = "FILE... --out=DIR [--deliverables=ground,floorplan,collision] "
+       .usage = "FILE... --out=DIR [--deliverables=ground,floorplan,collision,scanplan] "
                 "[--vehicle=FILE --path=FILE] [--data_dir=DIR | --gateway=HOST:PORT]",
        .details = absl::StrCat(
            "Ingest, then each deliverable's job on the survey it makes, chained by depends_on; "

@@ -8,8 +8,8 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/raster/grid_file.h"
+#include "common/survey/survey_results.h"
 #include "common/util/file.h"
-#include "scanforge/v1/data.pb.h"
 #include "services/ground/adapter/ground_job.h"
 
 namespace scanforge {
@@ -80,31 +80,11 @@ absl::StatusOr<FloorSurface> LoadFloorSurface(const GroundDeliverables& result, 
 
 absl::StatusOr<std::optional<GroundDeliverables>> FetchLatestGroundDeliverables(
     Store& store, absl::string_view survey_id, const std::string& dir) {
-  // Result records are keyed s/<survey>/<job>/<name>, job ids sort by creation: the last ground
-  // job seen in key order is the newest.
-  const std::string prefix = absl::StrCat("s/", survey_id, "/");
-  std::string job_id;
-  std::map<std::string, std::string> blobs;  // name -> blob of the newest ground job
-  absl::Status parse;
-  absl::Status scan = store.Scan(
-      Family::kResults, prefix, PrefixEnd(prefix), [&](absl::string_view, absl::string_view value) {
-        v1::SurveyResult record;
-        if (!record.ParseFromArray(value.data(), static_cast<int>(value.size()))) {
-          parse =
-              absl::DataLossError(absl::StrCat("survey ", survey_id, ": corrupt result record"));
-          return false;
-        }
-        if (record.kind() != "ground") return true;
-        if (record.job_id() != job_id) {
-          job_id = record.job_id();
-          blobs.clear();
-        }
-        blobs[record.name()] = record.blob_id();
-        return true;
-      });
-  if (!scan.ok()) return scan;
-  if (!parse.ok()) return parse;
-  if (job_id.empty()) return std::nullopt;
+  absl::StatusOr<std::optional<JobResults>> newest = NewestJobResults(store, survey_id, "ground");
+  if (!newest.ok()) return newest.status();
+  if (!newest->has_value()) return std::nullopt;
+  const std::string& job_id = (*newest)->job_id;
+  const std::map<std::string, std::string>& blobs = (*newest)->blob_ids;
   std::error_code error;
   fs::create_directories(dir, error);
   if (error) return absl::UnavailableError(absl::StrCat(dir, ": ", error.message()));

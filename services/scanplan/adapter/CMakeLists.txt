@@ -6,5 +6,5 @@ target_link_libraries(scanforge_scanplan_job PUBLIC scanforge_scanplan scanforge
 
 add_library(scanforge_scanplan_adapter STATIC scanplan_command.cc scanplan_service.cc)
 target_link_libraries(scanforge_scanplan_adapter PUBLIC scanforge_scanplan_job scanforge_jobs
-  scanforge_cli)
+  scanforge_cli scanforge_survey)
 scanforge_add_service(scanforge_scanplan_adapter)

@@ -1,8 +1,11 @@
 #include "services/scanplan/adapter/scanplan_service.h"
 
 #include <filesystem>
+#include <map>
 
 #include "absl/strings/str_cat.h"
+#include "common/survey/survey_reader.h"
+#include "common/survey/survey_results.h"
 #include "common/util/file.h"
 #include "common/util/scoped_directory.h"
 #include "scanforge/v1/scanplan.pb.h"
@@ -11,6 +14,9 @@
 
 namespace scanforge {
 namespace {
+
+// The floor plan job's deliverable a survey's scan plan reads.
+constexpr char kSurveyPlanFile[] = "floorplan.dxf";
 
 // An input file of the job: an uploaded blob (its name gives the format) or a path on the
 // worker's host. Both empty: none.
@@ -35,6 +41,42 @@ absl::Status ReadInput(JobContext& context, const std::string& blob_id, const st
   return absl::OkStatus();
 }
 
+// The plan of a job that names none: the newest floor plan job's DXF of the survey.
+absl::Status ReadSurveyPlan(JobContext& context, const std::string& survey_id,
+                            ScanplanInput& input) {
+  absl::StatusOr<std::optional<JobResults>> floorplan =
+      NewestJobResults(context.store(), survey_id, "floorplan");
+  if (!floorplan.ok()) return floorplan.status();
+  auto dxf = floorplan->has_value() ? (*floorplan)->blob_ids.find(kSurveyPlanFile)
+                                    : std::map<std::string, std::string>::const_iterator();
+  if (!floorplan->has_value() || dxf == (*floorplan)->blob_ids.end()) {
+    return absl::FailedPreconditionError(absl::StrCat("survey_id: survey ", survey_id, " has no ",
+                                                      kSurveyPlanFile, " (run a floorplan job)"));
+  }
+  return ReadInput(context, dxf->second, "", "survey_id", &input.plan_name, &input.plan);
+}
+
+// The stations the survey was scanned from, as a placement to evaluate: its scans' origins in
+// scan order, as CSV `order,x,y`.
+absl::Status ReadSurveyStations(JobContext& context, const std::string& survey_id,
+                                ScanplanInput& input) {
+  absl::StatusOr<SurveyReader> survey = SurveyReader::Open(&context.store(), survey_id);
+  if (!survey.ok()) return survey.status();
+  std::string csv;
+  for (uint32_t i = 0; i < survey->record().scan_count(); ++i) {
+    absl::StatusOr<v1::ScanRecord> scan = survey->Scan(i);
+    if (!scan.ok()) return scan.status();
+    if (!scan->has_origin()) {
+      return absl::FailedPreconditionError(absl::StrCat(
+          "survey_stations: scan ", scan->name(), " of survey ", survey_id, " has no origin"));
+    }
+    absl::StrAppend(&csv, i + 1, ",", scan->origin().x(), ",", scan->origin().y(), "\n");
+  }
+  input.stations_name = "survey_stations.csv";
+  input.stations = std::move(csv);
+  return absl::OkStatus();
+}
+
 absl::Status RunScanplan(JobContext& context) {
   absl::StatusOr<v1::ScanplanParams> params = context.Params<v1::ScanplanParams>();
   if (!params.ok()) return params.status();
@@ -46,13 +88,26 @@ absl::Status RunScanplan(JobContext& context) {
       !s.ok()) {
     return s;
   }
+  if (input.plan_name.empty() && !params->survey_id().empty()) {
+    if (absl::Status s = ReadSurveyPlan(context, params->survey_id(), input); !s.ok()) return s;
+  }
   if (input.plan_name.empty()) {
-    return absl::InvalidArgumentError("plan_blob_id or plan_path: a floor plan is required");
+    return absl::InvalidArgumentError(
+        "plan_blob_id, plan_path or survey_id: a floor plan is required");
   }
   if (absl::Status s = ReadInput(context, params->stations_blob_id(), params->stations_path(),
                                  "stations", &input.stations_name, &input.stations);
       !s.ok()) {
     return s;
+  }
+  if (params->survey_stations()) {
+    if (params->survey_id().empty() || !input.stations_name.empty()) {
+      return absl::InvalidArgumentError(
+          "survey_stations: needs survey_id, and no stations file beside it");
+    }
+    if (absl::Status s = ReadSurveyStations(context, params->survey_id(), input); !s.ok()) {
+      return s;
+    }
   }
 
   absl::StatusOr<ScopedDirectory> spool = ScopedDirectory::CreateTemporary(absl::StrCat(
