@@ -36,7 +36,9 @@ async function view(result) {
     await mapViewer.open(result.blob_id);
     return;
   }
-  if (['floorplan.json', 'stations.json', 'collisions.json'].includes(result.name)) {
+  // A layout's paths each have their own <path>.collisions.json.
+  const collisions = result.name.endsWith('collisions.json');
+  if (collisions || ['floorplan.json', 'stations.json'].includes(result.name)) {
     showOnly('plan-view');
     planView ||= new PlanView(document.getElementById('plan-svg'), document.getElementById('plan-layers'),
                               document.getElementById('plan-events'));
@@ -44,7 +46,7 @@ async function view(result) {
     planView.show({
       plan: plan ? await json(plan) : null,
       stations: result.name === 'stations.json' ? await json(result) : null,
-      collisions: result.name === 'collisions.json' ? await json(result) : null,
+      collisions: collisions ? await json(result) : null,
     });
     return;
   }

@@ -87,8 +87,14 @@ async function uploadAndRun(event) {
     if (deliverables.includes('collision')) {
       const [vehicle] = document.getElementById('pipeline-vehicle').files;
       const [path] = document.getElementById('pipeline-path').files;
-      if (!vehicle || !path) throw new Error('Choose the vehicle.json and path.json of the collision report.');
-      params.collision = { vehicle: await vehicle.text(), path: await path.text() };
+      const [layout] = document.getElementById('pipeline-layout').files;
+      if (layout) {
+        params.collision = { layout: await layout.text() };
+      } else if (vehicle && path) {
+        params.collision = { vehicle: await vehicle.text(), path: await path.text() };
+      } else {
+        throw new Error('Choose the vehicle.json and path.json, or a layout.json, of the collision report.');
+      }
     }
     const result = await api('/api/pipeline', {
       method: 'POST',
