@@ -4,7 +4,9 @@ find_package(assimp CONFIG REQUIRED)
 add_library(scanforge_collision STATIC
   collision_options.cc
   collisions_json.cc
+  convex_cells.cc
   convex_hull.cc
+  corridor_filter.cc
   corridor_index.cc
   corridor_sources.cc
   environment.cc

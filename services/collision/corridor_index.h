@@ -28,22 +28,44 @@ class CorridorIndex {
     return points_.capacity() * sizeof(Eigen::Vector3d) + start_.capacity() * sizeof(uint32_t);
   }
 
+  // The grid, for tests that decide whole cells (convex_cells.h): cell (x, y, z) spans
+  // origin + [x, x + 1] * cell on each axis (up to rounding) and holds the points RowRun gives.
+  const Eigen::Vector3d& origin() const { return origin_; }
+  int nx() const { return nx_; }
+  int ny() const { return ny_; }
+  int nz() const { return nz_; }
+
+  // The cells [lo, hi] of each axis that an axis-aligned box touches, clamped to the grid.
+  struct CellBox {
+    Eigen::Vector3i lo = Eigen::Vector3i::Zero(), hi = Eigen::Vector3i::Constant(-1);
+  };
+  // False when the box misses the grid (or the index is empty).
+  bool CellsOf(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, CellBox* box) const {
+    return !points_.empty() &&
+           CellRange(lo.x(), hi.x(), origin_.x(), nx_, &box->lo.x(), &box->hi.x()) &&
+           CellRange(lo.y(), hi.y(), origin_.y(), ny_, &box->lo.y(), &box->hi.y()) &&
+           CellRange(lo.z(), hi.z(), origin_.z(), nz_, &box->lo.z(), &box->hi.z());
+  }
+  // The points of cells x0..x1 of row (y, z): points()[begin, end), one contiguous run.
+  struct Run {
+    uint32_t begin = 0, end = 0;
+    bool empty() const { return begin == end; }
+  };
+  Run RowRun(int y, int z, int x0, int x1) const {
+    const size_t row = (static_cast<size_t>(z) * ny_ + y) * nx_;
+    return {start_[row + x0], start_[row + x1 + 1]};
+  }
+
   // Calls visit(p) for every point in the axis-aligned box [lo, hi], and possibly for others in
   // the cells it touches; stops early when visit returns false.
   template <typename Visit>
   void ForEachInBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Visit&& visit) const {
-    if (points_.empty()) return;
-    int x0, x1, y0, y1, z0, z1;
-    if (!CellRange(lo.x(), hi.x(), origin_.x(), nx_, &x0, &x1) ||
-        !CellRange(lo.y(), hi.y(), origin_.y(), ny_, &y0, &y1) ||
-        !CellRange(lo.z(), hi.z(), origin_.z(), nz_, &z0, &z1)) {
-      return;
-    }
-    for (int z = z0; z <= z1; ++z) {
-      for (int y = y0; y <= y1; ++y) {
-        const size_t row = (static_cast<size_t>(z) * ny_ + y) * nx_;
-        const uint32_t end = start_[row + x1 + 1];
-        for (uint32_t i = start_[row + x0]; i < end; ++i) {
+    CellBox cells;
+    if (!CellsOf(lo, hi, &cells)) return;
+    for (int z = cells.lo.z(); z <= cells.hi.z(); ++z) {
+      for (int y = cells.lo.y(); y <= cells.hi.y(); ++y) {
+        const Run run = RowRun(y, z, cells.lo.x(), cells.hi.x());
+        for (uint32_t i = run.begin; i < run.end; ++i) {
           if (!visit(points_[i])) return;
         }
       }

@@ -2,6 +2,7 @@
 
 #include "absl/strings/str_format.h"
 #include "common/util/parallel_for.h"
+#include "services/collision/corridor_filter.h"
 
 namespace scanforge {
 namespace {
@@ -10,20 +11,6 @@ namespace {
 constexpr double kCorridorQuantum = 1.0;
 
 }  // namespace
-
-void SelectCorridorPoints(const PointBlock& block, const FloorSurface& floor,
-                          const CorridorBounds& bounds, double floor_margin,
-                          std::vector<Eigen::Vector3d>& selected) {
-  for (size_t i = 0; i < block.size(); ++i) {
-    const Eigen::Vector3d p(block.x[i], block.y[i], block.z[i]);
-    if (p.x() < bounds.min.x() || p.x() > bounds.max.x() || p.y() < bounds.min.y() ||
-        p.y() > bounds.max.y() || p.z() > bounds.max_z) {
-      continue;
-    }
-    const double floor_height = floor.HeightAt(p.x(), p.y()).value_or(bounds.fallback_floor);
-    if (EnvironmentFilter(p, floor_height, floor_margin)) selected.push_back(p);
-  }
-}
 
 std::shared_ptr<const CorridorIndex> CorridorCache::Find(const std::string& key) {
   absl::MutexLock lock(&mu_);
@@ -65,10 +52,11 @@ absl::StatusOr<std::shared_ptr<const CorridorIndex>> SurveyCorridors::Corridor(
 
   const std::vector<TileCoord> tiles =
       survey_->TilesIn(bounds.min.x(), bounds.min.y(), bounds.max.x(), bounds.max.y());
+  const CorridorFilter filter(*floor_, bounds, options_.floor_margin);
   std::vector<std::vector<Eigen::Vector3d>> per_tile(tiles.size());
   absl::Status read = ParallelFor(tiles.size(), options_.threads, [&](size_t t) {
     return survey_->ReadTile(tiles[t], [&](uint32_t, const PointBlock& block) {
-      SelectCorridorPoints(block, *floor_, bounds, options_.floor_margin, per_tile[t]);
+      filter.Select(block, per_tile[t]);
       return absl::OkStatus();
     });
   });
@@ -87,7 +75,7 @@ absl::StatusOr<std::shared_ptr<const CorridorIndex>> SurveyCorridors::Corridor(
 absl::StatusOr<std::shared_ptr<const CorridorIndex>> PointCloudCorridors::Corridor(
     const CorridorBounds& bounds) {
   std::vector<Eigen::Vector3d> points;
-  SelectCorridorPoints(*points_, *floor_, bounds, options_.floor_margin, points);
+  CorridorFilter(*floor_, bounds, options_.floor_margin).Select(*points_, points);
   return std::make_shared<const CorridorIndex>(
       CorridorIndex::Build(std::move(points), options_.index_cell));
 }

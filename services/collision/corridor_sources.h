@@ -17,14 +17,9 @@ namespace scanforge {
 
 struct CorridorOptions {
   double floor_margin = 0.01;  // EnvironmentFilter's
-  double index_cell = 0.1;     // CorridorIndex's cell (m)
+  double index_cell = 0.05;    // CorridorIndex's cell (m)
   int threads = 1;             // tiles read at once
 };
-
-// Appends the points of `block` that lie in `bounds` and pass EnvironmentFilter on `floor`.
-void SelectCorridorPoints(const PointBlock& block, const FloorSurface& floor,
-                          const CorridorBounds& bounds, double floor_margin,
-                          std::vector<Eigen::Vector3d>& selected);
 
 // Indexed corridors kept across calls, least recently used dropped beyond `max_bytes`.
 // Thread-safe; two callers building the same corridor at once may both build it.

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "Eigen/Core"
+#include "services/collision/convex_cells.h"
 #include "services/collision/corridor_index.h"
 #include "services/collision/path_poses.h"
 #include "services/collision/vehicle.h"
@@ -35,26 +36,36 @@ struct PoseCheckOptions {
 
 // The per-pose test of thesis §5.4 against one corridor's points: the segment's safety zone,
 // then the OBB tree from the root, then the hull of each part whose box holds the point; every
-// event is reported, not just the first. Stateless after construction: safe to share across
-// threads.
+// event is reported, not just the first. Whole cells of the index are decided first where they
+// can be (convex_cells.h): a cell wholly inside a box or hull that holds a point is a hit without
+// reading it, and cells wholly outside are never read. Stateless after construction: safe to
+// share across threads.
 class PoseChecker {
  public:
-  PoseChecker(const Vehicle& vehicle, const CorridorIndex& index, PoseCheckOptions options)
-      : vehicle_(vehicle), index_(index), options_(options) {}
+  PoseChecker(const Vehicle& vehicle, const CorridorIndex& index, PoseCheckOptions options);
 
   PoseResult Check(const VehiclePose& pose, const SafetyZone* zone) const;
 
  private:
-  // Calls visit(world point, vehicle-frame point) for the points near `box` (vehicle frame)
-  // grown by `margin`; stops when visit returns false.
+  // Calls visit(world point) for the points of `cells` in the cells that
+  // may hold a point within `*slack` beyond `region`'s planes; stops when visit returns false.
+  // visit may lower *slack as it goes.
   template <typename Visit>
-  void ForEachNear(const VehiclePose& pose, const OrientedBox& box, double margin,
-                   Visit&& visit) const;
+  void ForEachNear(const VehiclePose& pose, const CorridorIndex::CellBox& cells,
+                   const ConvexCells& region, const double* slack, Visit&& visit) const;
+  // The first environment point `box` (vehicle frame) holds at `pose`; null when none.
+  const Eigen::Vector3d* FirstInBox(const VehiclePose& pose, const OrientedBox& box) const;
+  // Part `part` at `pose`: a point its hull holds into *in_hull, else the first point its box
+  // holds into *in_box (each left null when there is none).
+  void CheckPart(const VehiclePose& pose, int part, const Eigen::Vector3d** in_hull,
+                 const Eigen::Vector3d** in_box) const;
   std::optional<double> Clearance(const VehiclePose& pose) const;
 
   const Vehicle& vehicle_;
   const CorridorIndex& index_;
   const PoseCheckOptions options_;
+  // Per part, its hull's planes with the coplanar triangles' repeats dropped (vehicle frame).
+  std::vector<std::vector<HullPlane>> hull_planes_;
 };
 
 }  // namespace scanforge

@@ -1,6 +1,9 @@
 add_executable(collision_test
   brute_force_test.cc
   collision_testing.cc
+  convex_cells_test.cc
+  corridor_filter_test.cc
+  corridor_index_test.cc
   geometry_test.cc
   mesh_decomposition_test.cc
   path_test.cc

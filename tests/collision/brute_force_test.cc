@@ -106,31 +106,83 @@ std::vector<Eigen::Vector3d> AdversarialPoints(const Vehicle& vehicle, const Veh
   return world;
 }
 
+// A pose in [0, spread]² at height 0.3 with a random heading on a floor tilted up to ~6°; level:
+// heading +x on a flat floor (the boxes' faces then parallel to the index's cells).
+VehiclePose RandomPose(std::mt19937& random, double spread, bool level) {
+  std::uniform_real_distribution<double> unit(0, 1);
+  const Eigen::Vector3d position(spread * unit(random), spread * unit(random), 0.3);
+  if (level) return {.position = position};
+  const double heading = 2 * 3.14159265 * unit(random);
+  const Eigen::Vector3d up =
+      Eigen::Vector3d(0.2 * unit(random) - 0.1, 0.2 * unit(random) - 0.1, 1).normalized();
+  return {.position = position,
+          .rotation = FrameOnFloor({std::cos(heading), std::sin(heading), 0}, up)};
+}
+
+// A random vehicle at `poses` random poses (RandomPose) with the adversarial points of each,
+// and, with `cluster` > 0, that many points in a random box somewhere in its reach at each:
+// poses that hit it in a few cells only, and others that miss every part and get a clearance.
+struct Scene {
+  Vehicle vehicle;
+  std::vector<VehiclePose> poses = {};
+  std::vector<Eigen::Vector3d> points = {};
+};
+Scene RandomScene(std::mt19937& random, int poses, double spread, bool level, int cluster) {
+  std::uniform_real_distribution<double> unit(0, 1);
+  Scene scene{.vehicle = testing::RandomVehicle(random)};
+  for (int p = 0; p < poses; ++p) {
+    const VehiclePose pose = RandomPose(random, spread, level);
+    for (const Eigen::Vector3d& q : AdversarialPoints(scene.vehicle, pose, random)) {
+      scene.points.push_back(q);
+    }
+    const Eigen::Vector3d centre =
+        pose.position +
+        Eigen::Vector3d(5 * unit(random) - 2.5, 5 * unit(random) - 2.5, 2.5 * unit(random));
+    const double size = 0.05 + 0.5 * unit(random);
+    for (int i = 0; i < cluster; ++i) {
+      scene.points.push_back(centre + size * Eigen::Vector3d(unit(random) - 0.5, unit(random) - 0.5,
+                                                             unit(random) - 0.5));
+    }
+    scene.poses.push_back(pose);
+  }
+  return scene;
+}
+
+// Every pose of `scene` checked on `index` against the brute force, with and without clearances.
+void ExpectSameAsBruteForce(const Scene& scene, const CorridorIndex& index, double cap) {
+  const SafetyZone* zone = &scene.vehicle.zones[0];
+  for (bool clearance : {false, true}) {
+    const PoseChecker checker(scene.vehicle, index, {.clearance = clearance, .clearance_cap = cap});
+    for (const VehiclePose& pose : scene.poses) {
+      SCOPED_TRACE(::testing::Message() << "clearance " << clearance);
+      Expected want = BruteForce(scene.vehicle, zone, pose, scene.points, cap);
+      if (!clearance) want.clearance = cap;  // none asked: none given
+      ExpectSame(scene.vehicle, zone, pose, checker.Check(pose, zone), want, cap);
+    }
+  }
+}
+
 TEST(BruteForceTest, RandomVehiclesPosesAndBoundaryPoints) {
   std::mt19937 random(11);
   std::uniform_real_distribution<double> unit(0, 1);
-  const double cap = 1.0;
   for (int trial = 0; trial < 30; ++trial) {
-    const Vehicle vehicle = testing::RandomVehicle(random);
-    const SafetyZone* zone = &vehicle.zones[0];
-    std::vector<VehiclePose> poses;
-    std::vector<Eigen::Vector3d> points;
-    for (int p = 0; p < 20; ++p) {
-      const double heading = 2 * 3.14159265 * unit(random);
-      const Eigen::Vector3d up =
-          Eigen::Vector3d(0.2 * unit(random) - 0.1, 0.2 * unit(random) - 0.1, 1).normalized();
-      VehiclePose pose{.position = Eigen::Vector3d(4 * unit(random), 4 * unit(random), 0.3),
-                       .rotation = FrameOnFloor({std::cos(heading), std::sin(heading), 0}, up)};
-      for (const Eigen::Vector3d& q : AdversarialPoints(vehicle, pose, random)) points.push_back(q);
-      poses.push_back(pose);
-    }
-    const CorridorIndex index = CorridorIndex::Build(points, 0.05 + 0.3 * unit(random));
-    const PoseChecker checker(vehicle, index, {.clearance = true, .clearance_cap = cap});
-    for (const VehiclePose& pose : poses) {
-      SCOPED_TRACE(::testing::Message() << "trial " << trial);
-      ExpectSame(vehicle, zone, pose, checker.Check(pose, zone),
-                 BruteForce(vehicle, zone, pose, points, cap), cap);
-    }
+    SCOPED_TRACE(::testing::Message() << "trial " << trial);
+    const Scene scene = RandomScene(random, 20, 4, false, 0);
+    ExpectSameAsBruteForce(scene, CorridorIndex::Build(scene.points, 0.05 + 0.3 * unit(random)),
+                           1.0);
+  }
+}
+
+// Points dense enough, and cells small enough, that whole cells lie inside the parts' hulls and
+// boxes and outside them: the cell-level decisions against the brute force, clearances too.
+TEST(BruteForceTest, DensePointsDecidedByWholeCells) {
+  std::mt19937 random(17);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int trial = 0; trial < 12; ++trial) {
+    SCOPED_TRACE(::testing::Message() << "trial " << trial);
+    const Scene scene = RandomScene(random, 8, 6, trial % 3 == 0, 1500);
+    ExpectSameAsBruteForce(scene, CorridorIndex::Build(scene.points, 0.02 + 0.1 * unit(random)),
+                           0.5);
   }
 }
 
