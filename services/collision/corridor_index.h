@@ -46,6 +46,20 @@ class CorridorIndex {
            CellRange(lo.y(), hi.y(), origin_.y(), ny_, &box->lo.y(), &box->hi.y()) &&
            CellRange(lo.z(), hi.z(), origin_.z(), nz_, &box->lo.z(), &box->hi.z());
   }
+  // The cells wholly within an axis-aligned box [lo, hi] (up to rounding), clamped to the grid;
+  // false when there are none.
+  bool CellsWithin(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, CellBox* box) const {
+    if (points_.empty()) return false;
+    for (int axis = 0; axis < 3; ++axis) {
+      const int n = axis == 0 ? nx_ : axis == 1 ? ny_ : nz_;
+      const double a = std::ceil((lo[axis] - origin_[axis]) * inverse_cell_);
+      const double b = std::floor((hi[axis] - origin_[axis]) * inverse_cell_) - 1;
+      if (b < a || b < 0 || a >= n) return false;
+      box->lo[axis] = static_cast<int>(std::max(a, 0.0));
+      box->hi[axis] = static_cast<int>(std::min(b, static_cast<double>(n - 1)));
+    }
+    return true;
+  }
   // The points of cells x0..x1 of row (y, z): points()[begin, end), one contiguous run.
   struct Run {
     uint32_t begin = 0, end = 0;

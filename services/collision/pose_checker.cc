@@ -21,20 +21,36 @@ Planes ToWorld(absl::Span<const HullPlane> local, const VehiclePose& pose) {
   return world;
 }
 
-// The cells of the world-axis box around `box` (vehicle frame) at `pose`, grown by `margin`.
-bool CellsAround(const CorridorIndex& index, const VehiclePose& pose, const OrientedBox& box,
-                 double margin, CorridorIndex::CellBox* cells) {
+// The world-axis box around `box` (vehicle frame) at `pose`, grown by `margin`.
+void WorldAabb(const VehiclePose& pose, const OrientedBox& box, double margin, Eigen::Vector3d* lo,
+               Eigen::Vector3d* hi) {
   const Eigen::Matrix3d& r = pose.rotation;
   const Eigen::Vector3d centre = r * box.center + pose.position;
   // |R·axes| · half on each world axis.
   const Eigen::Vector3d reach =
-      (r * box.axes).cwiseAbs() * box.half + Eigen::Vector3d::Constant(margin + kBoundaryTolerance);
-  return index.CellsOf(centre - reach, centre + reach, cells);
+      (r * box.axes).cwiseAbs() * box.half + Eigen::Vector3d::Constant(margin);
+  *lo = centre - reach;
+  *hi = centre + reach;
 }
 
-// The first point of a cell of `cells` that `region` holds wholly; null when all are empty.
+// The cells of the world-axis box around `box` at `pose` grown by `margin` (and the tolerance):
+// every cell that can hold a point near it.
+bool CellsAround(const CorridorIndex& index, const VehiclePose& pose, const OrientedBox& box,
+                 double margin, CorridorIndex::CellBox* cells) {
+  Eigen::Vector3d lo, hi;
+  WorldAabb(pose, box, margin + kBoundaryTolerance, &lo, &hi);
+  return index.CellsOf(lo, hi, cells);
+}
+
+// The first point of a cell that `region` (inside `box` at `pose`) holds wholly; null when
+// there is none. Only the cells wholly within the box's world-axis box can be wholly inside it:
+// the rows and layers it only cuts are not asked.
 const Eigen::Vector3d* FirstInInsideCell(const CorridorIndex& index, const ConvexCells& region,
-                                         const CorridorIndex::CellBox& cells) {
+                                         const VehiclePose& pose, const OrientedBox& box) {
+  Eigen::Vector3d lo, hi;
+  WorldAabb(pose, box, 0, &lo, &hi);
+  CorridorIndex::CellBox cells;
+  if (!index.CellsWithin(lo, hi, &cells)) return nullptr;
   for (int z = cells.lo.z(); z <= cells.hi.z(); ++z) {
     for (int y = cells.lo.y(); y <= cells.hi.y(); ++y) {
       // An empty row costs two loads, not the planes.
@@ -46,6 +62,20 @@ const Eigen::Vector3d* FirstInInsideCell(const CorridorIndex& index, const Conve
     }
   }
   return nullptr;
+}
+
+// The rows of a query that hold points, in the order they are read.
+using Rows = absl::InlinedVector<CellRow, 128>;
+
+// The rows of `cells` that hold points.
+Rows OccupiedRows(const CorridorIndex& index, const CorridorIndex::CellBox& cells) {
+  Rows rows;
+  for (int z = cells.lo.z(); z <= cells.hi.z(); ++z) {
+    for (int y = cells.lo.y(); y <= cells.hi.y(); ++y) {
+      if (!index.RowRun(y, z, cells.lo.x(), cells.hi.x()).empty()) rows.push_back({y, z});
+    }
+  }
+  return rows;
 }
 
 // A world point in the vehicle frame: the one transform every exact test starts from.
@@ -101,19 +131,16 @@ PoseChecker::PoseChecker(const Vehicle& vehicle, const CorridorIndex& index,
 }
 
 template <typename Visit>
-void PoseChecker::ForEachNear(const VehiclePose& pose, const CorridorIndex::CellBox& cells,
+void PoseChecker::ForEachNear(absl::Span<const CellRow> rows, int x0, int x1,
                               const ConvexCells& region, const double* slack, Visit&& visit) const {
   const std::vector<Eigen::Vector3d>& points = index_.points();
-  for (int z = cells.lo.z(); z <= cells.hi.z(); ++z) {
-    for (int y = cells.lo.y(); y <= cells.hi.y(); ++y) {
-      if (index_.RowRun(y, z, cells.lo.x(), cells.hi.x()).empty()) continue;
-      const ConvexCells::Cells near =
-          region.Touching(y, z, cells.lo.x(), cells.hi.x(), *slack + kBoundaryTolerance);
-      if (near.empty()) continue;
-      const CorridorIndex::Run run = index_.RowRun(y, z, near.first, near.last);
-      for (uint32_t i = run.begin; i < run.end; ++i) {
-        if (!visit(points[i])) return;
-      }
+  for (const CellRow& row : rows) {
+    const ConvexCells::Cells near =
+        region.Touching(row.y, row.z, x0, x1, *slack + kBoundaryTolerance);
+    if (near.empty()) continue;
+    const CorridorIndex::Run run = index_.RowRun(row.y, row.z, near.first, near.last);
+    for (uint32_t i = run.begin; i < run.end; ++i) {
+      if (!visit(points[i])) return;
     }
   }
 }
@@ -124,11 +151,12 @@ const Eigen::Vector3d* PoseChecker::FirstInBox(const VehiclePose& pose,
   if (!CellsAround(index_, pose, box, 0, &cells)) return nullptr;
   // A point in a cell the box holds wholly is in it without testing the point.
   const ConvexCells region(index_, ToWorld(BoxPlanes(box), pose));
-  if (const Eigen::Vector3d* p = FirstInInsideCell(index_, region, cells)) return p;
+  if (const Eigen::Vector3d* p = FirstInInsideCell(index_, region, pose, box)) return p;
+  const Rows rows = OccupiedRows(index_, cells);
   const Eigen::Vector3d* found = nullptr;
   const double slack = 0;
   const WorldBox world_box(box, pose);
-  ForEachNear(pose, cells, region, &slack, [&](const Eigen::Vector3d& p) {
+  ForEachNear(rows, cells.lo.x(), cells.hi.x(), region, &slack, [&](const Eigen::Vector3d& p) {
     if (world_box.MayHold(p) && box.Contains(ToVehicle(pose, p))) found = &p;
     return found == nullptr;
   });
@@ -143,14 +171,15 @@ void PoseChecker::CheckPart(const VehiclePose& pose, int part, const Eigen::Vect
   // A cell wholly inside the hull is inside the box too (the box is fitted to the hull's
   // vertices; rounding there is far below kBoundaryTolerance): a kPart hit as it stands.
   const ConvexCells hull(index_, ToWorld(hull_planes_[part], pose));
-  if (const Eigen::Vector3d* p = FirstInInsideCell(index_, hull, cells)) {
+  if (const Eigen::Vector3d* p = FirstInInsideCell(index_, hull, pose, vehicle_part.box)) {
     *in_hull = p;
     return;
   }
+  const Rows rows = OccupiedRows(index_, cells);
   const ConvexCells box(index_, ToWorld(BoxPlanes(vehicle_part.box), pose));
   const double slack = 0;
   const WorldBox world_box(vehicle_part.box, pose);
-  ForEachNear(pose, cells, box, &slack, [&](const Eigen::Vector3d& p) {
+  ForEachNear(rows, cells.lo.x(), cells.hi.x(), box, &slack, [&](const Eigen::Vector3d& p) {
     if (!world_box.MayHold(p)) return true;
     const Eigen::Vector3d local = ToVehicle(pose, p);
     if (!vehicle_part.box.Contains(local)) return true;
@@ -170,7 +199,8 @@ PoseResult PoseChecker::Check(const VehiclePose& pose, const SafetyZone* zone) c
     const double slack = 0;
     if (CellsAround(index_, pose, zone->box(), 0, &cells)) {
       ForEachNear(
-          pose, cells, ConvexCells(index_, ToWorld(BoxPlanes(zone->box()), pose)), &slack,
+          OccupiedRows(index_, cells), cells.lo.x(), cells.hi.x(),
+          ConvexCells(index_, ToWorld(BoxPlanes(zone->box()), pose)), &slack,
           [&](const Eigen::Vector3d& p) {
             if (!zone->Contains(ToVehicle(pose, p))) return true;
             result.events.push_back({.kind = CollisionEvent::Kind::kSafetyZone,
@@ -228,7 +258,8 @@ std::optional<double> PoseChecker::Clearance(const VehiclePose& pose) const {
   if (!CellsAround(index_, pose, root, best, &cells)) return std::nullopt;
   // Rows are cut to the root box grown by the best distance so far: a point farther from the
   // box than that is farther from every hull in it.
-  ForEachNear(pose, cells, ConvexCells(index_, ToWorld(BoxPlanes(root), pose)), &best,
+  ForEachNear(OccupiedRows(index_, cells), cells.lo.x(), cells.hi.x(),
+              ConvexCells(index_, ToWorld(BoxPlanes(root), pose)), &best,
               [&](const Eigen::Vector3d& p) {
                 const Eigen::Vector3d local = ToVehicle(pose, p);
                 // Boxes hold their hulls: their distances bound the hulls' from below.
