@@ -9,11 +9,6 @@
 
 namespace scanforge {
 
-// A row of an index's cells: cells x of (y, z) for every x, their points one run.
-struct CellRow {
-  int y = 0, z = 0;
-};
-
 // A convex region of the world (the points p with normal·p <= offset for each of its planes)
 // decided cell by cell on a CorridorIndex's grid, one row of cells (fixed y and z) at a time.
 // Along a row each plane bounds the cells from one side, so the cells wholly inside the region

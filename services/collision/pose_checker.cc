@@ -64,20 +64,6 @@ const Eigen::Vector3d* FirstInInsideCell(const CorridorIndex& index, const Conve
   return nullptr;
 }
 
-// The rows of a query that hold points, in the order they are read.
-using Rows = absl::InlinedVector<CellRow, 128>;
-
-// The rows of `cells` that hold points.
-Rows OccupiedRows(const CorridorIndex& index, const CorridorIndex::CellBox& cells) {
-  Rows rows;
-  for (int z = cells.lo.z(); z <= cells.hi.z(); ++z) {
-    for (int y = cells.lo.y(); y <= cells.hi.y(); ++y) {
-      if (!index.RowRun(y, z, cells.lo.x(), cells.hi.x()).empty()) rows.push_back({y, z});
-    }
-  }
-  return rows;
-}
-
 // A world point in the vehicle frame: the one transform every exact test starts from.
 Eigen::Vector3d ToVehicle(const VehiclePose& pose, const Eigen::Vector3d& p) {
   return pose.rotation.transpose() * (p - pose.position);
@@ -131,16 +117,19 @@ PoseChecker::PoseChecker(const Vehicle& vehicle, const CorridorIndex& index,
 }
 
 template <typename Visit>
-void PoseChecker::ForEachNear(absl::Span<const CellRow> rows, int x0, int x1,
-                              const ConvexCells& region, const double* slack, Visit&& visit) const {
+void PoseChecker::ForEachNear(const CorridorIndex::CellBox& cells, const ConvexCells& region,
+                              const double* slack, Visit&& visit) const {
   const std::vector<Eigen::Vector3d>& points = index_.points();
-  for (const CellRow& row : rows) {
-    const ConvexCells::Cells near =
-        region.Touching(row.y, row.z, x0, x1, *slack + kBoundaryTolerance);
-    if (near.empty()) continue;
-    const CorridorIndex::Run run = index_.RowRun(row.y, row.z, near.first, near.last);
-    for (uint32_t i = run.begin; i < run.end; ++i) {
-      if (!visit(points[i])) return;
+  for (int z = cells.lo.z(); z <= cells.hi.z(); ++z) {
+    for (int y = cells.lo.y(); y <= cells.hi.y(); ++y) {
+      if (index_.RowRun(y, z, cells.lo.x(), cells.hi.x()).empty()) continue;
+      const ConvexCells::Cells near =
+          region.Touching(y, z, cells.lo.x(), cells.hi.x(), *slack + kBoundaryTolerance);
+      if (near.empty()) continue;
+      const CorridorIndex::Run run = index_.RowRun(y, z, near.first, near.last);
+      for (uint32_t i = run.begin; i < run.end; ++i) {
+        if (!visit(points[i])) return;
+      }
     }
   }
 }
@@ -152,11 +141,10 @@ const Eigen::Vector3d* PoseChecker::FirstInBox(const VehiclePose& pose,
   // A point in a cell the box holds wholly is in it without testing the point.
   const ConvexCells region(index_, ToWorld(BoxPlanes(box), pose));
   if (const Eigen::Vector3d* p = FirstInInsideCell(index_, region, pose, box)) return p;
-  const Rows rows = OccupiedRows(index_, cells);
   const Eigen::Vector3d* found = nullptr;
   const double slack = 0;
   const WorldBox world_box(box, pose);
-  ForEachNear(rows, cells.lo.x(), cells.hi.x(), region, &slack, [&](const Eigen::Vector3d& p) {
+  ForEachNear(cells, region, &slack, [&](const Eigen::Vector3d& p) {
     if (world_box.MayHold(p) && box.Contains(ToVehicle(pose, p))) found = &p;
     return found == nullptr;
   });
@@ -175,11 +163,10 @@ void PoseChecker::CheckPart(const VehiclePose& pose, int part, const Eigen::Vect
     *in_hull = p;
     return;
   }
-  const Rows rows = OccupiedRows(index_, cells);
   const ConvexCells box(index_, ToWorld(BoxPlanes(vehicle_part.box), pose));
   const double slack = 0;
   const WorldBox world_box(vehicle_part.box, pose);
-  ForEachNear(rows, cells.lo.x(), cells.hi.x(), box, &slack, [&](const Eigen::Vector3d& p) {
+  ForEachNear(cells, box, &slack, [&](const Eigen::Vector3d& p) {
     if (!world_box.MayHold(p)) return true;
     const Eigen::Vector3d local = ToVehicle(pose, p);
     if (!vehicle_part.box.Contains(local)) return true;
@@ -199,8 +186,7 @@ PoseResult PoseChecker::Check(const VehiclePose& pose, const SafetyZone* zone) c
     const double slack = 0;
     if (CellsAround(index_, pose, zone->box(), 0, &cells)) {
       ForEachNear(
-          OccupiedRows(index_, cells), cells.lo.x(), cells.hi.x(),
-          ConvexCells(index_, ToWorld(BoxPlanes(zone->box()), pose)), &slack,
+          cells, ConvexCells(index_, ToWorld(BoxPlanes(zone->box()), pose)), &slack,
           [&](const Eigen::Vector3d& p) {
             if (!zone->Contains(ToVehicle(pose, p))) return true;
             result.events.push_back({.kind = CollisionEvent::Kind::kSafetyZone,
@@ -258,8 +244,7 @@ std::optional<double> PoseChecker::Clearance(const VehiclePose& pose) const {
   if (!CellsAround(index_, pose, root, best, &cells)) return std::nullopt;
   // Rows are cut to the root box grown by the best distance so far: a point farther from the
   // box than that is farther from every hull in it.
-  ForEachNear(OccupiedRows(index_, cells), cells.lo.x(), cells.hi.x(),
-              ConvexCells(index_, ToWorld(BoxPlanes(root), pose)), &best,
+  ForEachNear(cells, ConvexCells(index_, ToWorld(BoxPlanes(root), pose)), &best,
               [&](const Eigen::Vector3d& p) {
                 const Eigen::Vector3d local = ToVehicle(pose, p);
                 // Boxes hold their hulls: their distances bound the hulls' from below.

@@ -47,11 +47,11 @@ class PoseChecker {
   PoseResult Check(const VehiclePose& pose, const SafetyZone* zone) const;
 
  private:
-  // Calls visit(world point) for the points of `rows` (rows of cells y, z; cells x0..x1 of
-  // each) in the cells that may hold a point within `*slack` beyond `region`'s planes; stops
-  // when visit returns false. visit may lower *slack as it goes.
+  // Calls visit(world point) for the points of `cells` in the cells that may hold a point within
+  // `*slack` beyond `region`'s planes; stops when visit returns false. visit may lower *slack
+  // as it goes.
   template <typename Visit>
-  void ForEachNear(absl::Span<const CellRow> rows, int x0, int x1, const ConvexCells& region,
+  void ForEachNear(const CorridorIndex::CellBox& cells, const ConvexCells& region,
                    const double* slack, Visit&& visit) const;
   // The first environment point `box` (vehicle frame) holds at `pose`; null when none.
   const Eigen::Vector3d* FirstInBox(const VehiclePose& pose, const OrientedBox& box) const;
