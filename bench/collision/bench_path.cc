@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "absl/status/status.h"
@@ -138,6 +139,28 @@ absl::StatusOr<std::string> SerpentinePath(const FloorSurface& floor, double len
                         aisle, across, length - left, length));
   }
   return json;
+}
+
+std::vector<VehiclePose> FloorGridPoses(const FloorSurface& floor, double spacing, int headings,
+                                        double normal_baseline) {
+  const GridFrame& f = floor.frame();
+  std::vector<VehiclePose> poses;
+  for (double y = f.origin_y + spacing / 2; y < f.origin_y + f.height * f.resolution;
+       y += spacing) {
+    for (double x = f.origin_x + spacing / 2; x < f.origin_x + f.width * f.resolution;
+         x += spacing) {
+      const std::optional<double> z = floor.HeightAt(x, y);
+      const std::optional<Eigen::Vector3d> up = floor.NormalAt(x, y, normal_baseline);
+      if (!z || !up) continue;
+      for (int h = 0; h < headings; ++h) {
+        const double heading = 2 * std::numbers::pi * h / headings;
+        poses.push_back({.sample = static_cast<int>(poses.size()),
+                         .position = Eigen::Vector3d(x, y, *z),
+                         .rotation = FrameOnFloor({std::cos(heading), std::sin(heading), 0}, *up)});
+      }
+    }
+  }
+  return poses;
 }
 
 }  // namespace scanforge

@@ -2,8 +2,10 @@
 #define SCANFORGE_BENCH_COLLISION_BENCH_PATH_H_
 
 #include <string>
+#include <vector>
 
 #include "absl/status/statusor.h"
+#include "services/collision/path_poses.h"
 #include "services/ground/floor_surface.h"
 
 namespace scanforge {
@@ -18,6 +20,12 @@ namespace scanforge {
 // has none to compare with.
 absl::StatusOr<std::string> SerpentinePath(const FloorSurface& floor, double length, double step,
                                            double normal_baseline = 0.25);
+
+// Poses on a grid over the whole of f_g: every `spacing` metres where a pose has a height and a
+// normal, at each of `headings` headings evenly round. Unlike the serpentine (whose aisles run
+// through clutter), many stand free: the comparison with FCL sees both kinds.
+std::vector<VehiclePose> FloorGridPoses(const FloorSurface& floor, double spacing, int headings,
+                                        double normal_baseline = 0.25);
 
 }  // namespace scanforge
 

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "absl/flags/flag.h"
@@ -51,6 +52,76 @@ bool AnyPartEvent(const PoseResult& result) {
     if (event.kind != CollisionEvent::Kind::kSafetyZone) return true;
   }
   return false;
+}
+
+// The least seconds `run` takes in `times` runs (the machine is shared); a run that returns its
+// own seconds is taken at its word.
+template <typename Run>
+double BestOf(int times, Run&& run) {
+  double best = 1e9;
+  for (int i = 0; i < times; ++i) {
+    const auto started = Clock::now();
+    if constexpr (std::is_same_v<decltype(run()), double>) {
+      best = std::min(best, run());
+    } else {
+      run();
+      best = std::min(best, SecondsSince(started));
+    }
+  }
+  return best;
+}
+
+// FCL on the same poses and the colliding poses of both.
+struct PeerComparison {
+  int64_t poses = 0, ours = 0, theirs = 0, only_ours = 0, only_theirs = 0;
+  double farthest = 0;  // of the poses only FCL finds: the nearest point to a part box
+  double fcl_us = 0;    // a pose, best of 3, 1 thread
+};
+
+PeerComparison CompareWithFcl(const Vehicle& vehicle, const std::vector<VehiclePose>& poses,
+                              const std::vector<bool>& our_hits,
+                              std::shared_ptr<const octomap::OcTree> octree,
+                              const CorridorIndex& points, double resolution) {
+  FclVehicle fcl(vehicle, std::move(octree));
+  std::vector<bool> fcl_hits(poses.size());
+  PeerComparison c{.poses = static_cast<int64_t>(poses.size())};
+  c.fcl_us = BestOf(3,
+                    [&] {
+                      for (size_t i = 0; i < poses.size(); ++i)
+                        fcl_hits[i] = fcl.Collides(poses[i]);
+                    }) /
+             static_cast<double>(poses.size()) * 1e6;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const bool hit = our_hits[i];
+    c.ours += hit;
+    c.theirs += fcl_hits[i];
+    c.only_ours += hit && !fcl_hits[i];
+    if (!fcl_hits[i] || hit) continue;
+    ++c.only_theirs;
+    const VehiclePose& pose = poses[i];
+    double nearest = 1e9;
+    const Eigen::Vector3d reach = Eigen::Vector3d::Constant(vehicle.reach + resolution * 2);
+    points.ForEachInBox(pose.position - reach, pose.position + reach, [&](const auto& p) {
+      const Eigen::Vector3d local = pose.rotation.transpose() * (p - pose.position);
+      for (const VehiclePart& part : vehicle.parts) {
+        nearest = std::min(nearest, part.box.Distance(local));
+      }
+      return true;
+    });
+    c.farthest = std::max(c.farthest, nearest);
+  }
+  return c;
+}
+
+void PrintComparison(const char* what, const PeerComparison& c, double resolution) {
+  std::printf("%s: FCL 0.7 box per part on fcl::OcTree: %.3f us/pose (best of 3, 1 thread)\n", what,
+              c.fcl_us);
+  std::printf(
+      "%s: colliding poses (part box or hull) of %lld: ours %lld, FCL %lld; only ours %lld, "
+      "only FCL %lld (their nearest point at most %.1f mm from a box; voxel diagonal %.1f mm)\n",
+      what, static_cast<long long>(c.poses), static_cast<long long>(c.ours),
+      static_cast<long long>(c.theirs), static_cast<long long>(c.only_ours),
+      static_cast<long long>(c.only_theirs), c.farthest * 1e3, resolution * std::sqrt(3.0) * 1e3);
 }
 
 int Run() {
@@ -107,7 +178,12 @@ int Run() {
   if (through_gateway) {
     int64_t answered = 0;
     absl::StatusOr<double> cold = TimeCheckPath(target, params, &answered);
-    absl::StatusOr<double> warm = TimeCheckPath(target, params, &answered);
+    // Warm: the best of three (the machine is shared), each call on a channel of its own.
+    absl::StatusOr<double> warm = 1e9;
+    for (int call = 0; call < 3 && cold.ok() && warm.ok(); ++call) {
+      absl::StatusOr<double> again = TimeCheckPath(target, params, &answered);
+      warm = again.ok() ? absl::StatusOr<double>(std::min(*warm, *again)) : again;
+    }
     if (!cold.ok() || !warm.ok()) {
       std::fprintf(stderr, "CheckPath through the gateway: %s\n",
                    (cold.ok() ? warm.status() : cold.status()).ToString().c_str());
@@ -115,7 +191,7 @@ int Run() {
     }
     std::printf(
         "gateway CheckPath, 100 m path, %lld poses (clearances on): cold %.3f s, warm "
-        "%.1f ms\n",
+        "%.1f ms (best of 3)\n",
         static_cast<long long>(answered), *cold, *warm * 1e3);
   }
 
@@ -195,52 +271,56 @@ int Run() {
   absl::StatusOr<std::shared_ptr<const CorridorIndex>> environment = corridors.Corridor(whole);
   if (!environment.ok()) return 1;
   const std::vector<Eigen::Vector3d>& points = (*environment)->points();
-  auto start = Clock::now();
-  const CorridorIndex rebuilt = CorridorIndex::Build(points, 0.1);
-  const double index_seconds = SecondsSince(start);
-  start = Clock::now();
+  const double cell = CorridorOptions().index_cell;
+  // Timed from points already in their vectors (as a corridor has them when it builds).
+  const double one_thread = BestOf(3, [&] {
+    std::vector<Eigen::Vector3d> copy = points;
+    const auto started = Clock::now();
+    CorridorIndex::Build(std::move(copy), cell);
+    return SecondsSince(started);
+  });
+  // As the service builds a corridor: from its tiles' points (here 8 parts), on 2 threads.
+  const double two_threads = BestOf(3, [&] {
+    std::vector<std::vector<Eigen::Vector3d>> parts(8);
+    for (size_t i = 0; i < points.size(); ++i) parts[i * 8 / points.size()].push_back(points[i]);
+    const auto started = Clock::now();
+    CorridorIndex::Build(std::move(parts), cell, 2);
+    return SecondsSince(started);
+  });
   const double resolution = absl::GetFlag(FLAGS_octree_resolution);
-  std::shared_ptr<const octomap::OcTree> octree = BuildOctree(points, resolution);
-  const double octree_seconds = SecondsSince(start);
+  std::shared_ptr<const octomap::OcTree> octree;
+  const double octree_seconds = BestOf(3, [&] { octree = BuildOctree(points, resolution); });
   std::printf(
-      "index of %zu environment points: ours %.3f s, octomap::OcTree (%.2f m) %.3f s: "
-      "%.1fx\n",
-      rebuilt.size(), index_seconds, resolution, octree_seconds, octree_seconds / index_seconds);
+      "index of %zu environment points (best of 3): ours (%.2f m cells) %.3f s on 1 thread, "
+      "%.3f s on 2; octomap::OcTree (%.2f m) %.3f s: %.1fx, %.1fx\n",
+      points.size(), cell, one_thread, two_threads, resolution, octree_seconds,
+      octree_seconds / one_thread, octree_seconds / two_threads);
 
-  FclVehicle fcl(*vehicle, octree);
-  std::vector<bool> fcl_hits(first->poses.size());
-  start = Clock::now();
-  for (size_t i = 0; i < first->poses.size(); ++i) fcl_hits[i] = fcl.Collides(first->poses[i]);
-  const double fcl_seconds = SecondsSince(start);
-  int64_t ours = 0, theirs = 0, only_ours = 0, only_theirs = 0;
-  double farthest = 0;  // of the poses only FCL finds: the nearest point to a part box
-  for (size_t i = 0; i < first->poses.size(); ++i) {
-    const bool hit = AnyPartEvent(first->results[i]);
-    ours += hit;
-    theirs += fcl_hits[i];
-    only_ours += hit && !fcl_hits[i];
-    if (!fcl_hits[i] || hit) continue;
-    ++only_theirs;
-    const VehiclePose& pose = first->poses[i];
-    double nearest = 1e9;
-    const Eigen::Vector3d reach = Eigen::Vector3d::Constant(vehicle->reach + resolution * 2);
-    rebuilt.ForEachInBox(pose.position - reach, pose.position + reach, [&](const auto& p) {
-      const Eigen::Vector3d local = pose.rotation.transpose() * (p - pose.position);
-      for (const VehiclePart& part : vehicle->parts) {
-        nearest = std::min(nearest, part.box.Distance(local));
-      }
-      return true;
-    });
-    farthest = std::max(farthest, nearest);
-  }
-  std::printf("FCL 0.7 box per part on fcl::OcTree: %.3f us/pose (1 thread)\n",
-              fcl_seconds / poses * 1e6);
-  std::printf(
-      "colliding poses (part box or hull): ours %lld, FCL %lld; only ours %lld, only FCL "
-      "%lld (their nearest point at most %.1f mm from a box; voxel diagonal %.1f mm)\n",
-      static_cast<long long>(ours), static_cast<long long>(theirs),
-      static_cast<long long>(only_ours), static_cast<long long>(only_theirs), farthest * 1e3,
-      resolution * std::sqrt(3.0) * 1e3);
+  std::vector<bool> our_hits(first->poses.size());
+  for (size_t i = 0; i < first->poses.size(); ++i) our_hits[i] = AnyPartEvent(first->results[i]);
+  PrintComparison(
+      "serpentine",
+      CompareWithFcl(*vehicle, first->poses, our_hits, octree, **environment, resolution),
+      resolution);
+
+  // Poses over the whole floor, many of them free, against the whole survey's environment.
+  const std::vector<VehiclePose> grid = FloorGridPoses(*floor, 0.25, 4);
+  absl::StatusOr<std::shared_ptr<const CorridorIndex>> hall =
+      corridors.Corridor(SegmentCorridor(grid, 0, grid.size(), *vehicle, options.check));
+  if (!hall.ok()) return 1;
+  const PoseChecker checker(*vehicle, **hall, {.clearance = false});
+  std::vector<bool> grid_hits(grid.size());
+  const double grid_seconds = BestOf(3, [&] {
+    for (size_t i = 0; i < grid.size(); ++i) {
+      grid_hits[i] = AnyPartEvent(checker.Check(grid[i], nullptr));
+    }
+  });
+  std::printf("floor grid (0.25 m, 4 headings): %zu poses, ours %.3f us/pose (1 thread)\n",
+              grid.size(), grid_seconds / static_cast<double>(grid.size()) * 1e6);
+  PrintComparison("floor grid",
+                  CompareWithFcl(*vehicle, grid, grid_hits,
+                                 BuildOctree((*hall)->points(), resolution), **hall, resolution),
+                  resolution);
   survey->reset();
   std::filesystem::remove_all(dir);
   return 0;

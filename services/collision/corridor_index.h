@@ -19,6 +19,11 @@ class CorridorIndex {
   // Cells are `cell` metres; coarser when the corridor's box would need more than `max_cells`.
   static CorridorIndex Build(std::vector<Eigen::Vector3d> points, double cell,
                              int64_t max_cells = int64_t{1} << 24);
+  // The same from points held in parts (a corridor's tiles: no merged copy is made; each part
+  // is freed once read), on up to `threads` threads. The result is the parts' points in order,
+  // whatever the threads.
+  static CorridorIndex Build(std::vector<std::vector<Eigen::Vector3d>> parts, double cell,
+                             int threads, int64_t max_cells = int64_t{1} << 24);
 
   size_t size() const { return points_.size(); }
   const std::vector<Eigen::Vector3d>& points() const { return points_; }

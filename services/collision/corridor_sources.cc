@@ -61,13 +61,8 @@ absl::StatusOr<std::shared_ptr<const CorridorIndex>> SurveyCorridors::Corridor(
     });
   });
   if (!read.ok()) return read;
-  std::vector<Eigen::Vector3d> points;
-  for (std::vector<Eigen::Vector3d>& tile : per_tile) {
-    points.insert(points.end(), tile.begin(), tile.end());
-    std::vector<Eigen::Vector3d>().swap(tile);
-  }
   auto index = std::make_shared<const CorridorIndex>(
-      CorridorIndex::Build(std::move(points), options_.index_cell));
+      CorridorIndex::Build(std::move(per_tile), options_.index_cell, options_.threads));
   cache_->Insert(key, index);
   return index;
 }

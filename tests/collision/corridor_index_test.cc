@@ -53,5 +53,33 @@ TEST(CorridorIndexTest, EveryPointOnceInItsCell) {
   }
 }
 
+// Built from parts on two threads: the same index as from the parts' points in one vector.
+TEST(CorridorIndexTest, PartsOnThreadsGiveTheSameIndex) {
+  std::mt19937 random(31);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<std::vector<Eigen::Vector3d>> parts(7);
+  std::vector<Eigen::Vector3d> all;
+  for (size_t p = 0; p < parts.size(); ++p) {
+    const int n = p == 3 ? 0 : 2000 + static_cast<int>(random() % 20000);  // one part empty
+    for (int i = 0; i < n; ++i) {
+      parts[p].emplace_back(-4 + 9 * unit(random), 3 * unit(random), 2.5 * unit(random));
+      all.push_back(parts[p].back());
+    }
+  }
+  const CorridorIndex one = CorridorIndex::Build(all, 0.07);
+  const CorridorIndex split = CorridorIndex::Build(std::move(parts), 0.07, 2);
+  ASSERT_EQ(split.cells(), one.cells());
+  EXPECT_EQ(split.origin(), one.origin());
+  EXPECT_EQ(split.points(), one.points());
+  for (int z = 0; z < one.nz(); ++z) {
+    for (int y = 0; y < one.ny(); ++y) {
+      for (int x = 0; x < one.nx(); ++x) {
+        ASSERT_EQ(split.RowRun(y, z, x, x).begin, one.RowRun(y, z, x, x).begin);
+        ASSERT_EQ(split.RowRun(y, z, x, x).end, one.RowRun(y, z, x, x).end);
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace scanforge

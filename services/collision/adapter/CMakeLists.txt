@@ -5,6 +5,7 @@ add_library(scanforge_collision_adapter STATIC
   collision_job.cc
   collision_rpc.cc
   collision_service.cc
+  pose_messages.cc
 )
 target_link_libraries(scanforge_collision_adapter PUBLIC scanforge_collision scanforge_ground_job
   scanforge_jobs scanforge_cli scanforge_rpc scanforge_ingest_adapter)

@@ -11,6 +11,7 @@
 #include "common/util/scoped_directory.h"
 #include "services/collision/adapter/collision_job.h"
 #include "services/collision/adapter/collision_service.h"
+#include "services/collision/adapter/pose_messages.h"
 #include "services/collision/collisions_json.h"
 #include "services/collision/exchange_json.h"
 
@@ -22,38 +23,6 @@ struct SurveyFloor {
   SurveyReader survey;
   FloorSurface floor;
 };
-
-void FillPose(size_t index, const VehiclePose& pose, v1::CollisionPose* out) {
-  out->set_index(static_cast<int64_t>(index));
-  out->set_segment(pose.segment);
-  out->set_s(pose.s);
-  for (int i = 0; i < 3; ++i) out->add_position(pose.position[i]);
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) out->add_rotation(pose.rotation(r, c));
-  }
-}
-
-void FillEvents(size_t index, const Vehicle& vehicle, const PoseResult& result,
-                google::protobuf::RepeatedPtrField<v1::CollisionEventReport>* out) {
-  for (const CollisionEvent& event : result.events) {
-    v1::CollisionEventReport* e = out->Add();
-    e->set_pose(static_cast<int64_t>(index));
-    e->set_kind(std::string(EventKindName(event.kind)));
-    if (event.kind == CollisionEvent::Kind::kSafetyZone) {
-      e->set_zone(vehicle.zones[event.index].name());
-    } else {
-      e->set_part(vehicle.parts[event.index].name);
-    }
-    for (int i = 0; i < 3; ++i) e->add_point(event.point[i]);
-  }
-}
-
-void FillPoseResult(size_t index, const VehiclePose& pose, const Vehicle& vehicle,
-                    const PoseResult& result, v1::PoseCheckResult* out) {
-  FillPose(index, pose, out->mutable_pose());
-  if (result.clearance) out->mutable_pose()->set_clearance(*result.clearance);
-  FillEvents(index, vehicle, result, out->mutable_events());
-}
 
 // CANCELLED or DEADLINE_EXCEEDED once the call should stop.
 absl::Status CallStop(grpc::ServerContext* context) {
@@ -108,15 +77,18 @@ class CollisionRpcService final : public v1::CollisionService::Service {
   grpc::Status CheckPath(grpc::ServerContext* context, const v1::CheckPathRequest* request,
                          v1::CheckPathResponse* response) override {
     PathSummary summary;
+    std::vector<VehiclePose> poses;
+    std::vector<PoseResult> results;
     const absl::Status checked = RunPath(
         context, request->params(),
-        [&](size_t i, const VehiclePose& pose, const Vehicle& vehicle, const PoseResult& result) {
-          v1::CollisionPose* p = response->add_poses();
-          FillPose(i, pose, p);
-          if (result.clearance) p->set_clearance(*result.clearance);
-          FillEvents(i, vehicle, result, response->mutable_events());
+        [&](size_t, const VehiclePose& pose, const Vehicle&, const PoseResult& result) {
+          poses.push_back(pose);
+          results.push_back(result);
           AddToSummary(pose, result, summary);
           return absl::OkStatus();
+        },
+        [&](const Vehicle& vehicle, int threads) {
+          FillCheckPathResponse(vehicle, poses, results, threads, response);
         });
     if (!checked.ok()) return ToGrpcStatus(checked);
     response->mutable_summary()->set_poses(summary.poses);
@@ -263,21 +235,26 @@ class CollisionRpcService final : public v1::CollisionService::Service {
     return loaded;
   }
 
+  // Checks the path of `params`, each pose to `emit` in path order, then (all checked) calls
+  // `finish` with the vehicle and the call's threads.
   absl::Status RunPath(grpc::ServerContext* context, const v1::CollisionParams& params,
                        const std::function<absl::Status(size_t, const VehiclePose&, const Vehicle&,
-                                                        const PoseResult&)>& emit) {
+                                                        const PoseResult&)>& emit,
+                       const std::function<void(const Vehicle&, int threads)>& finish = nullptr) {
     absl::StatusOr<Setup> setup = Prepare(context, params, true);
     if (!setup.ok()) return setup.status();
     const Vehicle& vehicle = setup->layout.vehicles[0];
     SurveyCorridors corridors(&setup->floor->survey, &setup->floor->floor, setup->options.corridor,
                               &ProcessCorridorCache());
     PathCheck totals;
-    return CheckPathPoses(
+    absl::Status checked = CheckPathPoses(
         vehicle, setup->layout.routes[0].path, setup->floor->floor, corridors, setup->options.path,
         [&](size_t i, const VehiclePose& pose, const PoseResult& result) {
           return emit(i, pose, vehicle, result);
         },
         &totals);
+    if (checked.ok() && finish) finish(vehicle, setup->options.path.threads);
+    return checked;
   }
 
   Store* const store_;
