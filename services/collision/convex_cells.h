@@ -36,8 +36,15 @@ class ConvexCells {
   // Of cells x0..x1 of row (y, z): those every point of which lies inside every plane.
   Cells Inside(int y, int z, int x0, int x1) const;
   // Of cells x0..x1 of row (y, z): those that may hold a point within `slack` metres beyond
-  // the planes (normal·p <= offset + slack for each); the others hold none.
-  Cells Touching(int y, int z, int x0, int x1, double slack) const;
+  // the planes (normal·p <= offset + slack for each); the others hold none. And a world box
+  // [lo, hi] such that a point of the row outside it is beyond a plane by more than the slack
+  // (cells are coarse: near a face parallel to a wall, the wall's points share its cells; three
+  // comparisons a coordinate put them by).
+  struct Near {
+    Cells cells;
+    Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
+  };
+  Near Touching(int y, int z, int x0, int x1, double slack) const;
 
  private:
   // One plane in cell coordinates: along the row, normal.x · cell · x <= q(y, z), where q is
@@ -45,14 +52,16 @@ class ConvexCells {
   struct Bound {
     double inside = 0, touching = 0;
     double by = 0, bz = 0;
+    double least_x = 0;  // the least normal.x · t over a cell's x extent t, [-guard, cell + guard]
     double inverse_x = 0;   // 1 / (normal.x · cell); 0 when normal.x is too small to divide by
     double flat_reach = 0;  // then: the most |normal.x · cell · x| can be over the grid
     bool positive = false;  // normal.x > 0: the plane caps x from above
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // the plane itself, in the world
+    double offset = 0;
   };
-  template <bool kInside>
-  Cells Along(int y, int z, int x0, int x1, double slack) const;
-
   absl::InlinedVector<Bound, 16> bounds_;
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  double cell_ = 0;
 };
 
 // The planes of `box` (six, unit normals pointing out) in the frame where the box is given.

@@ -123,11 +123,16 @@ void PoseChecker::ForEachNear(const CorridorIndex::CellBox& cells, const ConvexC
   for (int z = cells.lo.z(); z <= cells.hi.z(); ++z) {
     for (int y = cells.lo.y(); y <= cells.hi.y(); ++y) {
       if (index_.RowRun(y, z, cells.lo.x(), cells.hi.x()).empty()) continue;
-      const ConvexCells::Cells near =
+      const ConvexCells::Near near =
           region.Touching(y, z, cells.lo.x(), cells.hi.x(), *slack + kBoundaryTolerance);
-      if (near.empty()) continue;
-      const CorridorIndex::Run run = index_.RowRun(y, z, near.first, near.last);
+      if (near.cells.empty()) continue;
+      const CorridorIndex::Run run = index_.RowRun(y, z, near.cells.first, near.cells.last);
       for (uint32_t i = run.begin; i < run.end; ++i) {
+        // Six comparisons put by most of the points of a wall beside a face.
+        if ((points[i].array() < near.lo.array()).any() ||
+            (points[i].array() > near.hi.array()).any()) {
+          continue;
+        }
         if (!visit(points[i])) return;
       }
     }

@@ -43,10 +43,10 @@ std::vector<Eigen::Vector3d> TestPoints(const std::vector<HullPlane>& planes, do
   return points;
 }
 
-TEST(ConvexCellsTest, InsideCellsHoldOnlyInsidePointsAndTouchingCellsHoldAllNear) {
+TEST(ConvexCellsTest, InsideCellsHoldOnlyInsidePointsAndTouchingOnesAllNear) {
   std::mt19937 random(7);
   std::uniform_real_distribution<double> unit(0, 1);
-  int64_t inside_cells_with_points = 0, skipped_points = 0;
+  int64_t inside_cells_with_points = 0, skipped_points = 0, put_by_box = 0;
   for (int trial = 0; trial < 40; ++trial) {
     // A random box, turned every way.
     OrientedBox box;
@@ -73,10 +73,15 @@ TEST(ConvexCellsTest, InsideCellsHoldOnlyInsidePointsAndTouchingCellsHoldAllNear
           inside_cells_with_points += !run.empty();
           for (uint32_t i = run.begin; i < run.end; ++i) in_inside_cell[i] = true;
         }
-        const ConvexCells::Cells touching = region.Touching(y, z, 0, index.nx() - 1, slack);
-        if (!touching.empty()) {
-          const CorridorIndex::Run run = index.RowRun(y, z, touching.first, touching.last);
-          for (uint32_t i = run.begin; i < run.end; ++i) in_touching_cell[i] = true;
+        const ConvexCells::Near near = region.Touching(y, z, 0, index.nx() - 1, slack);
+        if (!near.cells.empty()) {
+          const CorridorIndex::Run run = index.RowRun(y, z, near.cells.first, near.cells.last);
+          for (uint32_t i = run.begin; i < run.end; ++i) {
+            // Near: in a touching cell and within the row's box.
+            in_touching_cell[i] = (points[i].array() >= near.lo.array()).all() &&
+                                  (points[i].array() <= near.hi.array()).all();
+            put_by_box += !in_touching_cell[i];
+          }
         }
       }
     }
@@ -94,6 +99,7 @@ TEST(ConvexCellsTest, InsideCellsHoldOnlyInsidePointsAndTouchingCellsHoldAllNear
   // Both shortcuts must have had work to do.
   EXPECT_GT(inside_cells_with_points, 0);
   EXPECT_GT(skipped_points, 0);
+  EXPECT_GT(put_by_box, 0);
 }
 
 }  // namespace
