@@ -8,9 +8,12 @@
 namespace scanforge {
 namespace {
 
-// Poses per unit of parallel work and per emitted batch: small enough that a stream's first
-// poses go out at once, large enough that threads do not contend for the next index.
+// Poses per unit of parallel work: large enough that threads do not contend for the next index.
 constexpr size_t kChunk = 64;
+// Batches (checked, then emitted) start at one unit a thread, so that a stream's first poses go
+// out at once, and double up to this many units a thread: each batch starts its threads anew,
+// which on a loaded machine costs more than checking a small batch.
+constexpr size_t kMaxUnitsPerBatch = 32;
 
 double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -110,9 +113,11 @@ absl::Status CheckPathPoses(
     started = std::chrono::steady_clock::now();
     const PoseChecker checker(vehicle, **corridor, options.check);
     std::vector<PoseResult> results(end - begin);
-    for (size_t chunk = begin; chunk < end; chunk += kChunk * options.threads) {
+    size_t units = 1;  // a thread, in this batch
+    for (size_t chunk = begin; chunk < end; chunk += kChunk * units * options.threads,
+                units = std::min(2 * units, kMaxUnitsPerBatch)) {
       if (absl::Status s = options.check_stop(); !s.ok()) return s;
-      const size_t chunk_end = std::min(end, chunk + kChunk * options.threads);
+      const size_t chunk_end = std::min(end, chunk + kChunk * units * options.threads);
       const size_t pieces = (chunk_end - chunk + kChunk - 1) / kChunk;
       absl::Status checked = ParallelFor(pieces, options.threads, [&](size_t piece) {
         const size_t a = chunk + piece * kChunk, b = std::min(chunk_end, a + kChunk);
