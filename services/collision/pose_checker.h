@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "Eigen/Core"
+#include "absl/container/inlined_vector.h"
 #include "services/collision/convex_cells.h"
 #include "services/collision/corridor_index.h"
 #include "services/collision/path_poses.h"
@@ -23,7 +24,9 @@ struct CollisionEvent {
 struct PoseResult {
   // The zone's event first, then one per part in part order: kPart where the part's hull holds a
   // point, else kPartObb where only its box does.
-  std::vector<CollisionEvent> events;
+  // Held inline (a pose has a zone's event and one per part, rarely more than three): a path's
+  // results are made and copied per pose, and a heap allocation each showed in the profile.
+  absl::InlinedVector<CollisionEvent, 3> events;
   // Distance from the parts' hulls to the nearest environment point; none beyond the cap (or
   // when not computed).
   std::optional<double> clearance;
