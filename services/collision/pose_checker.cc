@@ -1,5 +1,6 @@
 #include "services/collision/pose_checker.h"
 
+#include <cmath>
 #include <limits>
 
 #include "absl/container/inlined_vector.h"
@@ -112,8 +113,9 @@ std::vector<HullPlane> DistinctPlanes(const std::vector<HullPlane>& planes) {
 PoseChecker::PoseChecker(const Vehicle& vehicle, const CorridorIndex& index,
                          PoseCheckOptions options)
     : vehicle_(vehicle), index_(index), options_(options) {
-  for (const VehiclePart& part : vehicle_.parts)
+  for (const VehiclePart& part : vehicle_.parts) {
     hull_planes_.push_back(DistinctPlanes(part.hull.planes));
+  }
 }
 
 template <typename Visit>
