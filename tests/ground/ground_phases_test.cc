@@ -141,12 +141,12 @@ TEST(ConeVolumeTest, ARampStartsAtTheVirtualPointsRing) {
   // stand 15 % × 1.2 m above it, and the ramp climbs on from there.
   VirtualPoint g = At(0, 0, 0);
   g.ring_radius = 1.2;
-  ConeVolume volume({g}, {.max_slope = 0.02, .floor_slope = 0.15, .ramp_rise = 0.3});
+  ConeVolume volume({g}, {.max_slope = 0.02, .floor_slope = 0.15, .ramp_rise = 0.5});
   ConeVolume::Region region = volume.RegionFor(-20, -20, 20, 20);
   EXPECT_TRUE(region.Contains(1, 0, 0.005 + 0.329));  // 15 % over 1 + 1.2 m
   EXPECT_FALSE(region.Contains(1, 0, 0.005 + 0.331));
-  EXPECT_TRUE(region.Contains(10, 0, 0.005 + 0.499));  // I_max d + R still caps it
-  EXPECT_FALSE(region.Contains(10, 0, 0.005 + 0.501));
+  EXPECT_TRUE(region.Contains(10, 0, 0.005 + 0.699));  // I_max d + R still caps it
+  EXPECT_FALSE(region.Contains(10, 0, 0.005 + 0.701));
   // The thesis's cone (s = I_max) is unchanged by the ring.
   ConeVolume thesis({g}, {.max_slope = 0.02, .floor_slope = 0.02, .ramp_rise = 0});
   EXPECT_TRUE(thesis.RegionFor(-20, -20, 20, 20).Contains(5, 0, 0.005 + 0.099));
