@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "gtest/gtest.h"
@@ -20,6 +21,9 @@ struct Cell {
   double min_obstacle_iou, min_free_iou;
   double max_key_mean, max_key_max, min_key_within_2cm;
   double min_moving_recall, max_moving_false;  // of the labelled moving points
+  // Explicit stations (empty: the simulator's grid layout, which drops the spots it finds no
+  // clearance near).
+  std::vector<Eigen::Vector2d> stations = {};
 };
 
 void PrintTo(const Cell& cell, std::ostream* out) { *out << cell.name; }
@@ -31,6 +35,7 @@ TEST_P(FloorplanQualityTest, PlanMatchesTheLayout) {
   TempDir dir;
   simulate::SurveyOptions scene = QualityScene(cell.length, cell.width, cell.step_mrad);
   scene.stations.spacing = cell.spacing;
+  scene.stations.positions = cell.stations;
   // FLOORPLAN_ERROR_MAPS=DIR/ writes each cell's error map and image there, for a reviewer.
   const char* maps = std::getenv("FLOORPLAN_ERROR_MAPS");
   absl::StatusOr<FloorplanQuality> quality =
@@ -79,6 +84,30 @@ TEST_P(FloorplanQualityTest, PlanMatchesTheLayout) {
 INSTANTIATE_TEST_SUITE_P(
     Surveys, FloorplanQualityTest,
     ::testing::Values(Cell{"2mrad", 16, 12, 2, 6, 0.82, 0.92, 0.018, 0.12, 0.80, 0.80, 0.01},
+                      // The same hall surveyed as a surveyor would: the grid layout's four
+                      // stations and five more east of the dock and between the pallets and the
+                      // north wall, which no station of the grid saw (services/floorplan/README).
+                      Cell{"2mrad_covered",
+                           16,
+                           12,
+                           2,
+                           6,
+                           0.92,
+                           0.965,
+                           0.006,
+                           0.012,
+                           0.98,
+                           0.80,
+                           0.01,
+                           {{4.5, 3},
+                            {8.29, 3.71},
+                            {3, 9},
+                            {9, 9.5},
+                            {15.0, 4.7},
+                            {7.35, 11.3},
+                            {10.4, 11.3},
+                            {1.0, 11.3},
+                            {12.3, 11.4}}},
                       Cell{"10mrad", 24, 16, 10, 8, 0.60, 0.80, 0.11, 0.95, 0.40, 0.45, 0.1}),
     [](const auto& info) { return info.param.name; });
 
