@@ -60,6 +60,9 @@ ABSL_FLAG(int64_t, tile_cache_mib, 768,
 ABSL_FLAG(int64_t, series_tile_cache_mib, 128,
           "GroundOptions::tile_cache_bytes (MiB) for the scansN scenes (the memory series).");
 ABSL_FLAG(int32_t, threads, 2, "Ray-casting threads of the simulator and GroundOptions::threads.");
+ABSL_FLAG(bool, derive_lengths, true,
+          "Voxel, radii and grid from the survey's spacing, as the ground job's defaults do "
+          "(false: the thesis's 5 mm / 5 cm / 1 cm).");
 ABSL_FLAG(uint64_t, seed, 1, "Simulator seed (the same seed gives the same survey).");
 ABSL_FLAG(std::string, bench_dir, "",
           "Where each scene's store and scratch go, one subdirectory per scene (replaced if "
@@ -286,7 +289,8 @@ SceneFigures RunScene(const Scene& scene, const std::string& dir) {
   ground.threads = absl::GetFlag(FLAGS_threads);
   ground.tile_cache_bytes = scene.cache_mib << 20;
 
-  absl::StatusOr<GroundQuality> quality = EvaluateGround(options, ground, dir);
+  absl::StatusOr<GroundQuality> quality =
+      EvaluateGround(options, ground, dir, false, absl::GetFlag(FLAGS_derive_lengths));
   if (!quality.ok()) {
     SetError(figures, quality.status().ToString());
     std::filesystem::remove_all(dir, ec);
