@@ -1,6 +1,7 @@
 #include "services/ground/normal_filter.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 
 namespace scanforge {
@@ -11,25 +12,28 @@ namespace {
 // centimetres, so float sums of a few thousand terms keep ample precision.
 struct Moments {
   float n = 0, sx = 0, sy = 0, sz = 0, sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0;
-
-  void Add(float dx, float dy, float dz) {
-    n += 1;
-    sx += dx, sy += dy, sz += dz;
-    sxx += dx * dx, sxy += dx * dy, sxz += dx * dz;
-    syy += dy * dy, syz += dy * dz, szz += dz * dz;
-  }
 };
 
-// Adds the candidates [begin, end) within sqrt(r2) of q. Branch-free, so the compiler
-// vectorises it (this file allows it to reorder the float sums), with an AVX2 clone picked at
-// run time where the CPU has it: this loop is most of phase 4.
-__attribute__((target_clones("avx2", "default"))) void AccumulateRun(
-    const float* px, const float* py, const float* pz, uint32_t begin, uint32_t end, float qx,
-    float qy, float qz, float r2, Moments& m) {
+// Adds the candidates [begin, end) within sqrt(r2) of q, and with kLevelOnly only those within
+// the slope max_rise (plus margin) of level from q: |dz| - margin <= max_rise ρ, squared so no
+// root is taken. Branch-free, so the compiler vectorises it (this file allows it to reorder the
+// float sums); the wrappers below add an AVX2 clone picked at run time where the CPU has it:
+// these loops are most of phase 4.
+template <bool kLevelOnly>
+inline __attribute__((always_inline)) void Accumulate(const float* px, const float* py,
+                                                      const float* pz, uint32_t begin, uint32_t end,
+                                                      float qx, float qy, float qz, float r2,
+                                                      float max_rise2, float margin, Moments& m) {
   float n = 0, sx = 0, sy = 0, sz = 0, sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0;
   for (uint32_t i = begin; i < end; ++i) {
     const float dx = px[i] - qx, dy = py[i] - qy, dz = pz[i] - qz;
-    const float in = dx * dx + dy * dy + dz * dz < r2 ? 1.0f : 0.0f;
+    const float rho2 = dx * dx + dy * dy;
+    bool inside = rho2 + dz * dz < r2;
+    if constexpr (kLevelOnly) {
+      const float rise = std::max(std::abs(dz) - margin, 0.0f);
+      inside = inside && rise * rise <= max_rise2 * rho2;
+    }
+    const float in = inside ? 1.0f : 0.0f;
     const float wx = in * dx, wy = in * dy, wz = in * dz;
     n += in;
     sx += wx, sy += wy, sz += wz;
@@ -42,14 +46,33 @@ __attribute__((target_clones("avx2", "default"))) void AccumulateRun(
   m.syy += syy, m.syz += syz, m.szz += szz;
 }
 
-// The moments of the candidates within `radius` (3D) of (x, y, z).
-Moments SphereMoments(const TileWindow& window, double x, double y, float z, double radius) {
+__attribute__((target_clones("avx2", "default"))) void AccumulateRun(
+    const float* px, const float* py, const float* pz, uint32_t begin, uint32_t end, float qx,
+    float qy, float qz, float r2, Moments& m) {
+  Accumulate<false>(px, py, pz, begin, end, qx, qy, qz, r2, 0, 0, m);
+}
+
+__attribute__((target_clones("avx2", "default"))) void AccumulateLevelRun(
+    const float* px, const float* py, const float* pz, uint32_t begin, uint32_t end, float qx,
+    float qy, float qz, float r2, float max_rise2, float margin, Moments& m) {
+  Accumulate<true>(px, py, pz, begin, end, qx, qy, qz, r2, max_rise2, margin, m);
+}
+
+// The moments of the candidates within `radius` (3D) of (x, y, z); with max_rise >= 0 only those
+// within that slope (plus margin) of level from it.
+Moments SphereMoments(const TileWindow& window, double x, double y, float z, double radius,
+                      float max_rise = -1, float margin = 0) {
   Moments total;
   const float r2 = static_cast<float>(radius * radius);
   window.ForEachCellRun(
       x, y, radius,
       [&](int, const CandidateTile& t, uint32_t begin, uint32_t end, float qx, float qy) {
-        AccumulateRun(t.x.data(), t.y.data(), t.z.data(), begin, end, qx, qy, z, r2, total);
+        if (max_rise < 0) {
+          AccumulateRun(t.x.data(), t.y.data(), t.z.data(), begin, end, qx, qy, z, r2, total);
+        } else {
+          AccumulateLevelRun(t.x.data(), t.y.data(), t.z.data(), begin, end, qx, qy, z, r2,
+                             max_rise * max_rise, margin, total);
+        }
       });
   return total;
 }
@@ -86,7 +109,7 @@ NormalFilterCounts FilterNormals(const TileWindow& window, const NormalFilterOpt
   const float margin = static_cast<float>(options.crease_margin);
   NormalFilterCounts counts;
   for (uint32_t i = 0; i < tile.size(); ++i) {
-    const double x = tile.WorldX(i), y = tile.WorldY(i), z = tile.z[i];
+    const double x = tile.WorldX(i), y = tile.WorldY(i);
     const Moments all = SphereMoments(window, x, y, tile.z[i], options.radius);
     Fit fit = FitPlane(all, options.min_neighbours, level_cos);
     bool is_sloped = false;
@@ -99,13 +122,8 @@ NormalFilterCounts FilterNormals(const TileWindow& window, const NormalFilterOpt
       // leans although the point lies on level floor. Refit over the neighbours that are within
       // θ_max (plus noise) of level from the point: a surface steeper than θ_max still fits
       // steep, since all its points lie on it; a floor point loses only the wall's points.
-      Moments level;
-      window.ForEachWithin(x, y, z, options.radius,
-                           [&](int, uint32_t, float dx, float dy, float dz) {
-                             if (std::abs(dz) <= max_rise * std::sqrt(dx * dx + dy * dy) + margin) {
-                               level.Add(dx, dy, dz);
-                             }
-                           });
+      const Moments level =
+          SphereMoments(window, x, y, tile.z[i], options.radius, max_rise, margin);
       if (FitPlane(level, options.min_neighbours, min_cos) == Fit::kLevel) {
         fit = Fit::kLevel;
         ++counts.creases;
