@@ -27,8 +27,11 @@ constexpr double kRegionCell = 1.0;  // m: the cone set is pruned per square of 
 constexpr int64_t kMaxGridCells = int64_t{1} << 31;
 // Index cells are the largest query radius over this, and halos this many cells deep.
 constexpr int kHaloCells = 2;
-// Warn when more than 1 / kUnreachedWarning of the level candidates are not reached.
+// Warn when more than 1 / kUnreachedWarning of the level candidates are not reached, in areas
+// of at least kUnreachedFloorCells cells of kRegionCell² (a pallet's or a box's top covers up
+// to 4).
 constexpr uint64_t kUnreachedWarning = 50;
+constexpr uint64_t kUnreachedFloorCells = 9;
 constexpr double kWallFootReach = 0.05;  // m above a ground voxel searched for what is not ground
 // The foot strip is up to 3 voxels wide (a foot voxel and its neighbours, each way), so the floor
 // under a foot is fitted over at least this many voxels: with coarse voxels wall_foot_floor_radius
@@ -484,8 +487,7 @@ absl::Status GroundSegmentation::GrowGround(const GroundMonitor& monitor, Ground
   phase.points_out = *members;
   phase.cache = cache_->traffic() - traffic;
   result.ground_candidates = *members;
-  WarnUnreached(kept, result);
-  return absl::OkStatus();
+  return WarnUnreached(kept, result);
 }
 
 std::vector<GroundTileState*> GroundSegmentation::ResidentFirst() const {
@@ -496,27 +498,81 @@ std::vector<GroundTileState*> GroundSegmentation::ResidentFirst() const {
   return order;
 }
 
-void GroundSegmentation::WarnUnreached(uint64_t kept, GroundResult& result) const {
-  // Level points at floor height that no seed reached: floor beyond a step or a gap that no
-  // station stands on, or level tops near floor height. Say where the most of them are.
+absl::Status GroundSegmentation::WarnUnreached(uint64_t kept, GroundResult& result) const {
+  // Level points in the cones that no seed reached are floor beyond a step or a gap that no
+  // station stands on, or the tops of pallets, boxes and docks. An object's top is a patch of a
+  // few square metres, a cut-off floor section larger, and amid reached floor an object's top
+  // leaves most of a cell's level points reached: only areas of at least kUnreachedFloorCells
+  // square cells where most level points were not reached count.
   const uint64_t unreached = kept - result.ground_candidates;
-  if (unreached * kUnreachedWarning <= kept) return;
-  std::vector<std::pair<uint64_t, const GroundTileState*>> by_tile;
+  if (unreached * kUnreachedWarning <= kept) return absl::OkStatus();
+  using Cell = std::pair<int64_t, int64_t>;
+  struct Level {
+    uint64_t kept = 0, unreached = 0;
+  };
+  absl::flat_hash_map<Cell, Level> levels;
   for (const auto& state : tiles_.all()) {
-    by_tile.emplace_back(state->keep.Count() - state->member.Count(), state.get());
+    if (state->keep.Count() == state->member.Count()) continue;
+    absl::StatusOr<std::shared_ptr<const CandidateTile>> tile = cache_->Get(state->coord);
+    if (!tile.ok()) return tile.status();
+    const CandidateTile& t = **tile;
+    for (uint32_t i = 0; i < t.size(); ++i) {
+      if (!state->keep.Test(i)) continue;
+      Level& level = levels[{static_cast<int64_t>(std::floor(t.WorldX(i) / kRegionCell)),
+                             static_cast<int64_t>(std::floor(t.WorldY(i) / kRegionCell))}];
+      ++level.kept;
+      level.unreached += !state->member.Test(i);
+    }
   }
-  std::sort(by_tile.begin(), by_tile.end(),
-            [](const auto& a, const auto& b) { return a.first > b.first; });
+  absl::flat_hash_map<Cell, uint64_t> counts;
+  for (const auto& [cell, level] : levels) {
+    if (2 * level.unreached > level.kept) counts[cell] = level.unreached;
+  }
+  struct Area {
+    uint64_t points = 0, cells = 0;
+    int64_t min_x, min_y, max_x, max_y;
+  };
+  std::vector<Area> areas;
+  absl::flat_hash_map<Cell, bool> seen;
+  for (const auto& [start, n] : counts) {
+    if (seen.contains(start)) continue;
+    Area area{
+        .min_x = start.first, .min_y = start.second, .max_x = start.first, .max_y = start.second};
+    std::vector<Cell> stack = {start};
+    seen[start] = true;
+    while (!stack.empty()) {
+      const Cell c = stack.back();
+      stack.pop_back();
+      area.points += counts.at(c), ++area.cells;
+      area.min_x = std::min(area.min_x, c.first), area.max_x = std::max(area.max_x, c.first);
+      area.min_y = std::min(area.min_y, c.second), area.max_y = std::max(area.max_y, c.second);
+      for (int64_t dy = -1; dy <= 1; ++dy) {
+        for (int64_t dx = -1; dx <= 1; ++dx) {
+          const Cell next{c.first + dx, c.second + dy};
+          if (counts.contains(next) && seen.emplace(next, true).second) stack.push_back(next);
+        }
+      }
+    }
+    if (area.cells >= kUnreachedFloorCells) areas.push_back(area);
+  }
+  uint64_t in_areas = 0;
+  for (const Area& a : areas) in_areas += a.points;
+  if (in_areas * kUnreachedWarning <= kept) return absl::OkStatus();
+  std::sort(areas.begin(), areas.end(),
+            [](const Area& a, const Area& b) { return a.points > b.points; });
   std::vector<std::string> where;
-  for (size_t i = 0; i < by_tile.size() && i < 3 && by_tile[i].first > 0; ++i) {
-    const GroundTileState& t = *by_tile[i].second;
-    where.push_back(absl::StrFormat("%d in x %.1f..%.1f, y %.1f..%.1f m", by_tile[i].first, t.min_x,
-                                    t.max_x, t.min_y, t.max_y));
+  for (size_t i = 0; i < areas.size() && i < 3; ++i) {
+    const Area& a = areas[i];
+    where.push_back(absl::StrFormat("%d in x %.1f..%.1f, y %.1f..%.1f m", a.points,
+                                    a.min_x * kRegionCell, (a.max_x + 1) * kRegionCell,
+                                    a.min_y * kRegionCell, (a.max_y + 1) * kRegionCell));
   }
   result.warnings.push_back(absl::StrFormat(
-      "%d of %d level points at floor height (%.1f %%) were not reached from any seed: floor "
-      "behind a step or gap with no station on it? Most: %s",
-      unreached, kept, 100.0 * unreached / kept, absl::StrJoin(where, "; ")));
+      "%d of %d level points (%.1f %%), in %d areas of %d m² or more, were not reached from any "
+      "seed: floor behind a step or gap with no station on it? Most: %s",
+      in_areas, kept, 100.0 * in_areas / kept, areas.size(), kUnreachedFloorCells,
+      absl::StrJoin(where, "; ")));
+  return absl::OkStatus();
 }
 
 absl::Status GroundSegmentation::Rasterize(const std::string& grid_path, GroundResult& result) {

@@ -93,7 +93,7 @@ class GroundSegmentation {
   absl::Status FilterNormals(const GroundMonitor& monitor, GroundResult& result);
   absl::Status GrowGround(const GroundMonitor& monitor, GroundResult& result);
   absl::Status Rasterize(const std::string& grid_path, GroundResult& result);
-  void WarnUnreached(uint64_t kept, GroundResult& result) const;
+  absl::Status WarnUnreached(uint64_t kept, GroundResult& result) const;
   // Every tile with candidates, those whose whole tile is in memory first.
   std::vector<GroundTileState*> ResidentFirst() const;
 

@@ -537,6 +537,72 @@ TEST(CandidateCacheTest, ACacheSmallerThanTheTilesGivesTheSameNormalsAndRegion) 
 // lowest millimetres share their voxels with the floor in front of it. With the thesis's 5 mm
 // voxels, and with the 2 cm ones a 5 mrad survey derives (a foot strip 6 cm wide, where the
 // floor must be fitted beyond wall_foot_floor_radius).
+// A level floor from one station at (3, 5), 1.5 m up, on a 2 cm grid over [1, 12] × [1, 9] m,
+// with `raised` rectangles 10 cm higher (a step the grow cannot climb). The warnings of the run.
+std::vector<std::string> UnreachedWarnings(
+    const std::vector<std::array<double, 4>>& raised) {  // min_x, min_y, max_x, max_y
+  TestStore store;
+  SurveyWriter writer(store.store.get(), Fence{}, "steps", "g", SurveyWriterOptions());
+  ScanInfo info;
+  info.name = "station";
+  info.origin = Eigen::Vector3d(3, 5, 1.5);
+  EXPECT_TRUE(writer.BeginScan(info, "built").ok());
+  PointBlock block;
+  for (int i = 0; i < 550; ++i) {
+    for (int j = 0; j < 400; ++j) {
+      const double x = 1.01 + 0.02 * i, y = 1.01 + 0.02 * j;
+      bool up = false;
+      for (const auto& r : raised) up |= x >= r[0] && x < r[2] && y >= r[1] && y < r[3];
+      block.x.push_back(x);
+      block.y.push_back(y);
+      block.z.push_back(up ? 0.1 : 0.0);
+    }
+  }
+  EXPECT_TRUE(writer.Add(block).ok());
+  EXPECT_TRUE(writer.EndScan().ok());
+  absl::StatusOr<v1::SurveyRecord> record = writer.Finish("steps", 0);
+  EXPECT_TRUE(record.ok()) << record.status();
+  const StoreWrite commit = SurveyWriter::Commit(*record);
+  EXPECT_TRUE(store.store->Write(Fence{}, {&commit, 1}).ok());
+  absl::StatusOr<SurveyReader> survey = SurveyReader::Open(store.store.get(), "steps");
+  EXPECT_TRUE(survey.ok()) << survey.status();
+  GroundOptions options;
+  options.virtual_points.auto_band = false;
+  options.voxel_size = 0.02;
+  options.normal_radius = options.grow_radius = 0.1;
+  absl::StatusOr<std::unique_ptr<GroundSegmentation>> segmentation =
+      GroundSegmentation::Create(&*survey, options, store.dir.path() + "/scratch");
+  EXPECT_TRUE(segmentation.ok()) << segmentation.status();
+  absl::StatusOr<GroundResult> result =
+      (*segmentation)->Run(GroundMonitor(), store.dir.path() + "/grid");
+  EXPECT_TRUE(result.ok()) << result.status();
+  return result.ok() ? result->warnings : std::vector<std::string>{"run failed"};
+}
+
+bool WarnsUnreached(const std::vector<std::string>& warnings) {
+  return std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) {
+    return w.find("not reached from any seed") != std::string::npos;
+  });
+}
+
+// A floor section behind a step with no station on it is named; the tops of boxes amid the
+// reached floor, as many level points, are not floor that went missing.
+TEST(UnreachedWarningTest, NamesACutOffFloorSectionNotTheTopsOfBoxes) {
+  const std::vector<std::string> section = UnreachedWarnings({{7, 1, 12, 9}});
+  ASSERT_TRUE(WarnsUnreached(section));
+  std::string all;
+  for (const std::string& w : section) all += w + "\n";
+  EXPECT_NE(all.find("x 7.0..12.0, y 1.0..9.0 m"), std::string::npos) << all;
+  // Eight 1.2 × 0.9 m boxes, 10 % of the floor.
+  std::vector<std::array<double, 4>> boxes;
+  for (int k = 0; k < 8; ++k) {
+    const double x = 5 + 0.8 * (k % 4) * 2, y = k < 4 ? 2 : 7;
+    boxes.push_back({x, y, x + 1.2, y + 0.9});
+  }
+  const std::vector<std::string> tops = UnreachedWarnings(boxes);
+  EXPECT_FALSE(WarnsUnreached(tops)) << (tops.empty() ? "" : tops.back());
+}
+
 struct WallFootCase {
   double voxel;
   double wall_step;  // m between the wall's scan columns
