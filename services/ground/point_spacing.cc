@@ -37,6 +37,19 @@ std::vector<double> StationReach(const std::vector<v1::ScanRecord>& scans,
     std::fill(reach.begin(), reach.end(), rule.lone_reach_m);
     return reach;
   }
+  // Each scan's station: the first scan whose origin lies within kCoStation of it.
+  std::vector<size_t> station_of(stations.size());
+  for (size_t k = 0; k < stations.size(); ++k) {
+    const v1::Vector3& o = scans[stations[k]].origin();
+    station_of[k] = k;
+    for (size_t m = 0; m < k; ++m) {
+      const v1::Vector3& p = scans[stations[m]].origin();
+      if (std::hypot(o.x() - p.x(), o.y() - p.y()) <= kCoStation) {
+        station_of[k] = station_of[m];
+        break;
+      }
+    }
+  }
   const double step = std::max(extent / kReachSamples, 0.05);
   std::vector<double> distance(stations.size());
   for (double y = min_y + step / 2; y < bounds.max().y(); y += step) {
@@ -47,13 +60,9 @@ std::vector<double> StationReach(const std::vector<v1::ScanRecord>& scans,
         distance[k] = std::hypot(x - o.x(), y - o.y());
         if (distance[k] < distance[nearest]) nearest = k;
       }
-      const v1::Vector3& owner = scans[stations[nearest]].origin();
       for (size_t k = 0; k < stations.size(); ++k) {
         const v1::ScanRecord& scan = scans[stations[k]];
-        if (distance[k] <= reach[stations[k]] ||
-            std::hypot(scan.origin().x() - owner.x(), scan.origin().y() - owner.y()) > kCoStation) {
-          continue;
-        }
+        if (station_of[k] != station_of[nearest] || distance[k] <= reach[stations[k]]) continue;
         // Only where the scan measured anything: a station in a side room does not reach the
         // whole hall's box.
         if (scan.has_bounds() && (x < scan.bounds().min().x() || x > scan.bounds().max().x() ||
