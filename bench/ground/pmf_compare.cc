@@ -111,8 +111,8 @@ ABSL_FLAG(std::string, lost_csv, "",
           "Write our mistakes here, one line each: x,y,z,verdict (floor lost: its verdict; "
           "taken for floor wrongly: 3).");
 ABSL_FLAG(bool, breakdown, false,
-          "Print where our strict mistakes lie (by height above the floor and distance to a "
-          "surface, per label).");
+          "Print the virtual points, the floor lost per phase and where our strict mistakes "
+          "lie (by height above the floor and distance to a surface, per label).");
 
 namespace scanforge {
 namespace {
