@@ -537,16 +537,28 @@ TEST(CandidateCacheTest, ACacheSmallerThanTheTilesGivesTheSameNormalsAndRegion) 
 // lowest millimetres share their voxels with the floor in front of it. With the thesis's 5 mm
 // voxels, and with the 2 cm ones a 5 mrad survey derives (a foot strip 6 cm wide, where the
 // floor must be fitted beyond wall_foot_floor_radius).
+// A committed survey `id` of one scan from `origin` holding `block`.
+absl::StatusOr<SurveyReader> OneScanSurvey(TestStore& store, const std::string& id,
+                                           const Eigen::Vector3d& origin, const PointBlock& block) {
+  SurveyWriter writer(store.store.get(), Fence{}, id, "g", SurveyWriterOptions());
+  ScanInfo info;
+  info.name = "station";
+  info.origin = origin;
+  if (absl::Status s = writer.BeginScan(info, "built"); !s.ok()) return s;
+  if (absl::Status s = writer.Add(block); !s.ok()) return s;
+  if (absl::Status s = writer.EndScan(); !s.ok()) return s;
+  absl::StatusOr<v1::SurveyRecord> record = writer.Finish(id, 0);
+  if (!record.ok()) return record.status();
+  const StoreWrite commit = SurveyWriter::Commit(*record);
+  if (absl::Status s = store.store->Write(Fence{}, {&commit, 1}); !s.ok()) return s;
+  return SurveyReader::Open(store.store.get(), id);
+}
+
 // A level floor from one station at (3, 5), 1.5 m up, on a 2 cm grid over [1, 12] × [1, 9] m,
 // with `raised` rectangles 10 cm higher (a step the grow cannot climb). The warnings of the run.
 std::vector<std::string> UnreachedWarnings(
     const std::vector<std::array<double, 4>>& raised) {  // min_x, min_y, max_x, max_y
   TestStore store;
-  SurveyWriter writer(store.store.get(), Fence{}, "steps", "g", SurveyWriterOptions());
-  ScanInfo info;
-  info.name = "station";
-  info.origin = Eigen::Vector3d(3, 5, 1.5);
-  EXPECT_TRUE(writer.BeginScan(info, "built").ok());
   PointBlock block;
   for (int i = 0; i < 550; ++i) {
     for (int j = 0; j < 400; ++j) {
@@ -558,13 +570,8 @@ std::vector<std::string> UnreachedWarnings(
       block.z.push_back(up ? 0.1 : 0.0);
     }
   }
-  EXPECT_TRUE(writer.Add(block).ok());
-  EXPECT_TRUE(writer.EndScan().ok());
-  absl::StatusOr<v1::SurveyRecord> record = writer.Finish("steps", 0);
-  EXPECT_TRUE(record.ok()) << record.status();
-  const StoreWrite commit = SurveyWriter::Commit(*record);
-  EXPECT_TRUE(store.store->Write(Fence{}, {&commit, 1}).ok());
-  absl::StatusOr<SurveyReader> survey = SurveyReader::Open(store.store.get(), "steps");
+  absl::StatusOr<SurveyReader> survey =
+      OneScanSurvey(store, "steps", Eigen::Vector3d(3, 5, 1.5), block);
   EXPECT_TRUE(survey.ok()) << survey.status();
   GroundOptions options;
   options.virtual_points.auto_band = false;
@@ -618,11 +625,6 @@ TEST_P(ClassifyTest, WallFootAboveTheFloorIsNotGroundFloorBesideItIs) {
   const int wall_columns = static_cast<int>(std::lround(1.0 / GetParam().wall_step));
   TestStore store;
   constexpr double kFloorZ = 0.0005, kWallX = 5.0025;
-  SurveyWriter writer(store.store.get(), Fence{}, "wall", "g", SurveyWriterOptions());
-  ScanInfo info;
-  info.name = "station";
-  info.origin = Eigen::Vector3d(3.5, 5, 1.5);
-  ASSERT_TRUE(writer.BeginScan(info, "built").ok());
   PointBlock block;
   auto add = [&](double x, double y, double z) {
     block.x.push_back(x);
@@ -644,14 +646,8 @@ TEST_P(ClassifyTest, WallFootAboveTheFloorIsNotGroundFloorBesideItIs) {
       add(kWallX, 4.5015 + GetParam().wall_step * j, kFloorZ + 0.001 + 0.002 * k);
     }
   }
-  ASSERT_TRUE(writer.Add(block).ok());
-  ASSERT_TRUE(writer.EndScan().ok());
-  absl::StatusOr<v1::SurveyRecord> record = writer.Finish("wall", 0);
-  ASSERT_TRUE(record.ok()) << record.status();
-  const StoreWrite commit = SurveyWriter::Commit(*record);
-  ASSERT_TRUE(store.store->Write(Fence{}, {&commit, 1}).ok());
-
-  absl::StatusOr<SurveyReader> survey = SurveyReader::Open(store.store.get(), "wall");
+  absl::StatusOr<SurveyReader> survey =
+      OneScanSurvey(store, "wall", Eigen::Vector3d(3.5, 5, 1.5), block);
   ASSERT_TRUE(survey.ok()) << survey.status();
   GroundOptions options;
   // The floor runs under the station: a fixed band, as there is no blind cone to find.
