@@ -66,7 +66,7 @@ VoxelIndex CandidateLayout::Unpack(uint64_t voxel) {
 }
 
 size_t CandidateTile::bytes() const {
-  return sizeof(*this) + size() * (3 * sizeof(float) + sizeof(uint32_t) + sizeof(uint64_t)) +
+  return sizeof(*this) + size() * (4 * sizeof(float) + sizeof(uint32_t) + sizeof(uint64_t)) +
          (cell_start.size() + source.size()) * sizeof(uint32_t);
 }
 
@@ -91,6 +91,7 @@ CandidateTile CandidateTile::Halo(int dx, int dy, int depth) const {
         halo.y.push_back(y[i]);
         halo.z.push_back(z[i]);
         halo.count.push_back(count[i]);
+        halo.z_variance.push_back(z_variance[i]);
         halo.voxel.push_back(voxel[i]);
         halo.source.push_back(Source(i));
       }
@@ -113,6 +114,7 @@ void CandidateTile::Serialize(absl::FunctionRef<void(absl::string_view)> write) 
   Write(write, y);
   Write(write, z);
   Write(write, count);
+  Write(write, z_variance);
   Write(write, voxel);
   Write(write, cell_start);
   Write(write, source);
@@ -135,7 +137,7 @@ absl::StatusOr<CandidateTile> CandidateTile::Parse(
   const size_t n = header.points;
   char extra;
   if (!Take(read, n, out.x) || !Take(read, n, out.y) || !Take(read, n, out.z) ||
-      !Take(read, n, out.count) || !Take(read, n, out.voxel) ||
+      !Take(read, n, out.count) || !Take(read, n, out.z_variance) || !Take(read, n, out.voxel) ||
       !Take(read, header.cell_starts, out.cell_start) || !Take(read, header.sources, out.source) ||
       read(&extra, 1) != 0) {
     return absl::DataLossError(absl::StrCat("candidate tile ", header.tile[0], ",", header.tile[1],

@@ -52,6 +52,9 @@ struct CandidateTile {
   std::vector<float> x, y;      // relative to the tile's origin
   std::vector<float> z;         // world
   std::vector<uint32_t> count;  // survey points merged into the voxel
+  // The variance of their heights (m²): at level floor the scatter of its points about it, the
+  // range noise and the registration's offsets between the scans that see it, as measured.
+  std::vector<float> z_variance;
   std::vector<uint64_t> voxel;  // CandidateLayout::VoxelOf
   // The index cells held: columns [cell_x0, cell_x0 + cells_x), rows [cell_y0, cell_y0 +
   // cells_y) of the tile's grid (all of it for a whole tile). Points of cell (cx, cy) are

@@ -99,9 +99,11 @@ class TileCones {
 
 // A foot voxel: a ground voxel with something not ground beside it or above it (a wall, a box, a
 // rack foot, a person), whose lowest millimetres share the voxel with the floor; the floor there
-// is the plane z + gx (x - cx) + gy (y - cy), (cx, cy) relative to the tile's origin.
+// is the plane z + gx (x - cx) + gy (y - cy), (cx, cy) relative to the tile's origin, and its
+// points scatter about it with `variance` (m²), as the floor's voxels around it measured it.
 struct FootFloor {
   float cx, cy, z, gx, gy;
+  float variance;
 };
 
 // What the classification knows of one candidate voxel.
@@ -145,19 +147,21 @@ class VoxelFinder {
 // The floor under the foot voxel `i` of the window's centre tile: the plane through the clean
 // ground voxels (`clean`) within `radius`, weighted by their points, no steeper than I_max (a
 // steeper fit leans on what stands there); flat where they span no plane; the voxel's own
-// centroid where there are none.
+// centroid where there are none. The variance is theirs pooled (none: 0).
 template <typename Clean>
 FootFloor FitFloor(const TileWindow& window, uint32_t i, double radius, double max_slope,
                    Clean&& clean) {
   const CandidateTile& center = window.center();
   const double voxel = center.layout.voxel_size;
-  FootFloor floor{center.x[i], center.y[i], center.z[i], 0, 0};
-  double w = 0, sx = 0, sy = 0, sz = 0, sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0;
+  FootFloor floor{center.x[i], center.y[i], center.z[i], 0, 0, 0};
+  double w = 0, sx = 0, sy = 0, sz = 0, sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0, svar = 0;
   window.ForEachWithin(center.WorldX(i), center.WorldY(i), center.z[i], radius,
                        [&](int slot, uint32_t j, float dx, float dy, float dz) {
                          if (!clean(slot, j)) return;
-                         const double n = window.tile(slot)->count[j];
+                         const CandidateTile& t = *window.tile(slot);
+                         const double n = t.count[j];
                          w += n, sx += n * dx, sy += n * dy, sz += n * dz;
+                         svar += n * t.z_variance[j];
                          sxx += n * dx * dx, sxy += n * dx * dy, syy += n * dy * dy;
                          sxz += n * dx * dz, syz += n * dy * dz;
                        });
@@ -177,6 +181,7 @@ FootFloor FitFloor(const TileWindow& window, uint32_t i, double radius, double m
   floor.z = static_cast<float>(center.z[i] + mz - gx * mx - gy * my);
   floor.gx = static_cast<float>(gx);
   floor.gy = static_cast<float>(gy);
+  floor.variance = static_cast<float>(svar / w);
   return floor;
 }
 
@@ -686,14 +691,19 @@ absl::Status GroundSegmentation::Classify(const GroundMonitor& monitor,
         const FootFloor& f = classes.feet[c.foot];
         const double above = z - (f.z + f.gx * (x - layout.origin_x() - f.cx) +
                                   f.gy * (y - layout.origin_y() - f.cy));
-        // The range noise along the ray, projected on z: how far the floor's points scatter
-        // about it here, with the fitted plane's own error.
+        // How far the floor's points scatter about the plane here, with the plane's own error:
+        // the range noise along the ray projected on z (the datasheet's), or what the floor's
+        // voxels around it measured, whichever is more (a noisier scanner than rated, offsets
+        // between the scans).
         const std::array<double, 3>& o = origins[scan];
         const double range =
             std::sqrt((x - o[0]) * (x - o[0]) + (y - o[1]) * (y - o[1]) + (z - o[2]) * (z - o[2]));
         const double sigma_z = (options_.range_noise + options_.range_noise_per_m * range) *
                                std::abs(z - o[2]) / std::max(range, 1e-6);
-        if (above > options_.wall_foot_sigmas * std::hypot(options_.wall_foot_tolerance, sigma_z)) {
+        const double scatter = std::max(sigma_z * sigma_z, static_cast<double>(f.variance));
+        if (above >
+            options_.wall_foot_sigmas *
+                std::sqrt(options_.wall_foot_tolerance * options_.wall_foot_tolerance + scatter)) {
           verdict[i] = PointVerdict::kWallFoot;
         }
       }

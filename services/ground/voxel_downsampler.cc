@@ -23,7 +23,7 @@ void VoxelDownsampler::Add(double x, double y, double z) {
       chunks_.push_back(std::make_unique<Voxel[]>(size_t{1} << kChunkBits));
     }
     i = size_++;
-    at(i) = Voxel{0, 0, 0, 0, head, low, high};
+    at(i) = Voxel{0, 0, 0, 0, 0, head, low, high};
     head = i;
   }
   // Offsets from the voxel's corner are below a voxel's size, so float sums put a centroid of N
@@ -32,7 +32,9 @@ void VoxelDownsampler::Add(double x, double y, double z) {
   const double voxel = layout_.voxel_size;
   v.dx += static_cast<float>(x - layout_.origin_x() - k.x * voxel);
   v.dy += static_cast<float>(y - layout_.origin_y() - k.y * voxel);
-  v.dz += static_cast<float>(z - k.z * voxel);
+  const float dz = static_cast<float>(z - k.z * voxel);
+  v.dz += dz;
+  v.dzz += dz * dz;
   ++v.count;
   ++points_;
 }
@@ -80,6 +82,7 @@ CandidateTile VoxelDownsampler::Build() && {
   tile.y.reserve(n);
   tile.z.reserve(n);
   tile.count.reserve(n);
+  tile.z_variance.reserve(n);
   tile.voxel.reserve(n);
   for (uint32_t i = 0; i < n; ++i) {
     double x, y, z;
@@ -89,6 +92,9 @@ CandidateTile VoxelDownsampler::Build() && {
     tile.y.push_back(static_cast<float>(y));
     tile.z.push_back(static_cast<float>(z));
     tile.count.push_back(v.count);
+    const double mean_dz = static_cast<double>(v.dz) / v.count;
+    tile.z_variance.push_back(static_cast<float>(
+        std::max(0.0, static_cast<double>(v.dzz) / v.count - mean_dz * mean_dz)));
     tile.voxel.push_back(uint64_t{v.key_high} << 32 | v.key_low);
     if (((i + 1) & ((1u << kChunkBits) - 1)) == 0) chunks_[i >> kChunkBits].reset();
   }

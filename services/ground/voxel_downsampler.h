@@ -16,7 +16,7 @@ namespace scanforge {
 //
 // What it holds is phase 3's working set, and it grows with the voxels, never with the points:
 // a tile in a large hall is seen by many stations, so its points grow with the survey while its
-// voxels are bounded by its floor area. A voxel is a 28-byte record in chunks that never move,
+// voxels are bounded by its floor area. A voxel is a 32-byte record in chunks that never move,
 // found through VoxelColumns: no hash map, and nothing that doubles and copies.
 class VoxelDownsampler {
  public:
@@ -34,6 +34,7 @@ class VoxelDownsampler {
   static constexpr int kChunkBits = 16;
   struct Voxel {
     float dx, dy, dz;  // sums of the points' offsets from the voxel's corner
+    float dzz;         // and of the squares of the z offsets
     uint32_t count;
     uint32_t next;               // the next voxel under the same column head, or VoxelColumns::kEnd
     uint32_t key_low, key_high;  // CandidateLayout::Pack, in two words to keep 4-byte alignment

@@ -60,10 +60,12 @@ INSTANTIATE_TEST_SUITE_P(
                s.max_registration_turn_deg = 0.005;
                s.scanner.max_tilt_deg = 0.02;
              }},
-        // Mixed pixels count as not floor, even those within a few mm of it.
-        Cell{"mixed_pixels_outliers", 16, 12, 5, 6, 0.97,
+        // Half the edge rays blend (a wall's or a pallet's foot with the floor: mixed pixels
+        // count as not floor, even within a millimetre of it), a scanner twice as noisy as the
+        // job's rated 1 mm.
+        Cell{"mixed_pixels_outliers", 16, 12, 5, 6, 0.995,
              [](simulate::SurveyOptions& s) {
-               s.scanner.mixed_pixel_fraction = 0.05;
+               s.scanner.mixed_pixel_fraction = 0.5;
                s.scanner.outlier_fraction = 1e-4;
                s.scanner.range_noise = 0.002;
              }},

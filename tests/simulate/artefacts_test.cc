@@ -68,37 +68,62 @@ int64_t CountLabel(const CollectingSink::Scan& scan, Label label) {
   return std::count(scan.labels.begin(), scan.labels.end(), static_cast<uint8_t>(label));
 }
 
-TEST(ArtefactsTest, MixedPixelsLieBetweenTheirSurfaceAndTheNextOne) {
+// The room's surface a ray from `origin` along `d` meets: floor, ceiling or one of the walls
+// (the four walls are one surface, kWall, as the room is built).
+Label RoomLabel(const Eigen::Vector3d& origin, const Eigen::Vector3d& d) {
+  const Eigen::Vector3d p = origin + RoomRange(origin, d) * d;
+  if (p.z() < 1e-9) return Label::kFloor;
+  if (p.z() > kHeight - 1e-9) return Label::kCeiling;
+  return Label::kWall;
+}
+
+TEST(ArtefactsTest, MixedPixelsLieBetweenTheirSurfaceAndAnotherOne) {
   SurveyOptions options = RoomSurvey();
-  options.scanner.mixed_pixel_fraction = 0.05;
+  options.scanner.mixed_pixel_fraction = 1;  // every edge ray
   Scanned scanned;
   ASSERT_NO_FATAL_FAILURE(ScanRoom(options, &scanned));
   const CollectingSink::Scan& scan = scanned.scan();
   const ScanGrid grid(options.scanner);
   const Eigen::Vector3d origin = scanned.origin();
+  constexpr std::pair<int, int> kBeside[] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
   const double mixed = static_cast<double>(CountLabel(scan, Label::kMixedPixel));
-  EXPECT_NEAR(mixed / static_cast<double>(scan.points.size()), 0.05, 0.005);
 
+  // A ray blends with the one neighbour its footprint reaches into, drawn from the four: the
+  // expected count is the share of each ray's neighbours on another surface.
+  double expected = 0, variance = 0;
   int64_t off_surface = 0;
   for (size_t i = 0; i < scan.points.size(); ++i) {
-    if (static_cast<Label>(scan.labels[i]) != Label::kMixedPixel) continue;
     const int64_t row = scan.points.row[i], column = scan.points.column[i];
-    const double own = RoomRange(origin, WorldDirection(grid, scan.info.pose, row, column));
+    const Eigen::Vector3d d = WorldDirection(grid, scan.info.pose, row, column);
+    const Label own_label = RoomLabel(origin, d);
+    const double own = RoomRange(origin, d);
+    int across = 0;
     double lo = own, hi = own;
-    for (const auto& [dr, dc] :
-         {std::pair(-1, 0), std::pair(1, 0), std::pair(0, -1), std::pair(0, 1)}) {
-      const double t =
-          RoomRange(origin, WorldDirection(grid, scan.info.pose, row + dr, column + dc));
-      lo = std::min(lo, t);
-      hi = std::max(hi, t);
+    for (const auto& [dr, dc] : kBeside) {
+      const Eigen::Vector3d b = WorldDirection(grid, scan.info.pose, row + dr, column + dc);
+      across += RoomLabel(origin, b) != own_label;
+      lo = std::min(lo, RoomRange(origin, b));
+      hi = std::max(hi, RoomRange(origin, b));
     }
+    const double p = across / 4.0;
+    expected += p;
+    variance += p * (1 - p);
+    const auto label = static_cast<Label>(scan.labels[i]);
+    if (label != Label::kMixedPixel) {
+      ASSERT_EQ(label, own_label) << "point " << i;
+      continue;
+    }
+    // Across one continuous surface a footprint returns that surface: no blend.
+    ASSERT_GT(across, 0) << "mixed pixel " << i << " with every neighbour on its own surface";
     const double r = Range(scan.points, i);
     const double sigma = options.scanner.range_noise + options.scanner.range_noise_per_m * hi;
     ASSERT_GE(r, lo - 5 * sigma) << "point " << i;
     ASSERT_LE(r, hi + 5 * sigma) << "point " << i;
     off_surface += std::abs(r - own) > 5 * sigma;
   }
-  // Where neighbouring rays meet the floor or another wall, the blend leaves the surface.
+  ASSERT_GT(expected, 500);
+  EXPECT_NEAR(mixed, expected, 5 * std::sqrt(variance));
+  // Where a wall meets the floor or the ceiling, the blend leaves the surface.
   EXPECT_GT(static_cast<double>(off_surface), 0.3 * mixed);
 }
 
@@ -154,8 +179,9 @@ TEST(ArtefactsTest, ArtefactsLeaveTheOtherPointsAsTheyWere) {
     ASSERT_EQ(noisy.labels[i], clean.labels[j]);
     ++untouched;
   }
-  EXPECT_NEAR(static_cast<double>(untouched) / static_cast<double>(clean.points.size()), 0.94,
-              0.01);
+  // 1 % outliers, and mixed pixels only at the room's edges.
+  EXPECT_NEAR(static_cast<double>(untouched) / static_cast<double>(clean.points.size()), 0.99,
+              0.002);
 }
 
 TEST(ArtefactsTest, RangeNoiseHasItsSigma) {

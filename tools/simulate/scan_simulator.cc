@@ -152,7 +152,10 @@ absl::StatusOr<ScanStats> ScanSimulator::Scan(const ScanSetup& setup, const RayS
           if (packet.label[i] == Label::kUnlabelled) continue;
           const std::optional<Measurement> m =
               returns_.Measure(packet.t[i], packet.cos_incidence[i], packet.label[i], noise);
-          if (kind[i] == RayKind::kMixed && beside.label[beside_lane[i]] != Label::kUnlabelled) {
+          // Across one surface the footprint's return is that surface's own: a blend needs an
+          // edge, another surface a grid step beside (none there: the sky, a plain return too).
+          if (kind[i] == RayKind::kMixed && beside.label[beside_lane[i]] != Label::kUnlabelled &&
+              beside.label[beside_lane[i]] != packet.label[i]) {
             const int lane = beside_lane[i];
             const double weight = artefact.Uniform();
             const std::optional<Measurement> mixed = returns_.MeasureMixed(

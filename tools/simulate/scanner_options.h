@@ -27,10 +27,13 @@ struct ScannerOptions {
   double range_noise = 0.001;
   double range_noise_per_m = 1e-5;
   // Scanner artefacts, as fractions of the rays (together at most 1; 0: none). A mixed pixel is
-  // a beam whose footprint straddles its own surface and the one a grid step beside it: the range
-  // is blended between the two (labelled kMixedPixel), which at an edge puts the point in the
-  // air between foreground and background. An outlier is a return at a uniformly random range
-  // within [min_range, max_range] along the ray (kOutlier), hit or no hit.
+  // a beam whose footprint straddles its own surface and another one a grid step beside it: the
+  // range is blended between the two (labelled kMixedPixel), which puts the point in the air
+  // between foreground and background. Of the rays drawn for it, only those at an edge (the
+  // neighbour their footprint reaches into hits another surface) blend; across one continuous
+  // surface a footprint returns that surface's range, a plain return. An outlier is a return at
+  // a uniformly random range within [min_range, max_range] along the ray (kOutlier), hit or no
+  // hit.
   double mixed_pixel_fraction = 0;
   double outlier_fraction = 0;
   // Rays hitting a surface more obliquely than this (from its normal) give no return.

@@ -222,7 +222,8 @@ FlagSet SimulateFlagSet(absl::string_view program, SimulateFlags* flags) {
   AddNumber(set, "range_noise_ppm", &scanner.range_noise_per_m, 1e-6, {},
             "Range noise sigma per range, ppm.");
   AddNumber(set, "mixed_pixels", &scanner.mixed_pixel_fraction, 1, {.hi = 1},
-            "Fraction of rays returning a mixed pixel, blended between two surfaces.");
+            "Fraction of the rays drawn for a mixed pixel; those at an edge (another surface a "
+            "grid step beside) return a blend of the two, the others a plain return.");
   AddNumber(set, "outliers", &scanner.outlier_fraction, 1, {.hi = 1},
             "Fraction of rays returning at a random range.");
   AddNumber(set, "tilt_deg", &scanner.max_tilt_deg, 1, {.hi = 5},
