@@ -21,7 +21,7 @@ rows=(
   "spacing12     --step_mrad=5 --spacing=12 --hall=30x20"
   "registration  --step_mrad=5 --spacing=6 --registration_mm=2 --registration_deg=0.005"
   "tilt          --step_mrad=5 --spacing=6 --tilt_deg=0.02"
-  "artefacts     --step_mrad=5 --spacing=6 --mixed_pixels=0.05 --outliers=0.0001 --range_noise_mm=2"
+  "artefacts     --step_mrad=5 --spacing=6 --mixed_pixels=0.5 --outliers=0.0001 --range_noise_mm=2"
   "steep_floor   --step_mrad=5 --spacing=6 --steep_floor"
   "ramp15        --step_mrad=5 --spacing=6 --steep_floor --ramp_slope=0.15"
   "pit           --step_mrad=5 --spacing=6 --pit_depth=0.5"
