@@ -123,16 +123,17 @@ NormalFilterCounts FilterNormals(const TileWindow& window, const NormalFilterOpt
       // θ_max (plus noise) of level from the point: a surface steeper than θ_max still fits
       // steep, since all its points lie on it; a floor point loses only the wall's points.
       // Where those span no plane (a sparse scan's floor beside a wall: a point or two, or one
-      // ring of it, in the sphere) and the rest rise above the point, it has no normal, as in
-      // the first fit, and is left to the grow, whose steps do not climb a wall. Where the rest
-      // fall away below it, it is the edge of a top (a pallet's, a low wall's): steep.
+      // ring of it, in the sphere) and the rest rise above the point (their mean by more than
+      // the noise), it has no normal, as in the first fit, and is left to the grow, whose steps
+      // do not climb a wall. Where the rest fall away below it (the edge of a top: a pallet's, a
+      // low wall's) or lie about it (a wall's row of points), it is steep.
       const Moments level =
           SphereMoments(window, x, y, tile.z[i], options.radius, max_rise, margin);
       const Fit refit = FitPlane(level, options.min_neighbours, min_cos);
       if (refit == Fit::kLevel) {
         fit = Fit::kLevel;
         ++counts.creases;
-      } else if (refit == Fit::kNone && all.sz > 0) {  // moments are relative to the point
+      } else if (refit == Fit::kNone && all.sz > all.n * margin) {  // relative to the point
         fit = Fit::kNone;
       }
     }

@@ -321,6 +321,47 @@ TEST(NormalFilterTest, KeepsLevelDropsSteep) {
   }
 }
 
+// A sparse scan's floor beside a wall: rows of points 30 cm apart (one in a 10 cm sphere), a wall
+// at x = 4.95 whose lowest points are 2 cm up; and a 20 cm high face whose top row ends at 0.5 m.
+TEST(NormalFilterTest, SparseFloorBesideAWallIsLeftToTheGrowATopsEdgeIsNot) {
+  TempDir dir;
+  auto cache = *CandidateCache::Create(dir.path() + "/scratch", 64 << 20, 2);
+  CandidateLayout layout{{0, 0}, 10, 0.005, 0.025};
+  VoxelDownsampler downsampler(layout);
+  for (double y = 4.0025; y < 6; y += 0.03) {
+    for (double x : {4.0025, 4.3025, 4.6025, 4.9025}) downsampler.Add(x, y, 0.0025);
+  }
+  for (double y = 4.0025; y < 6; y += 0.01) {
+    for (double z = 0.0225; z < 1; z += 0.01) downsampler.Add(4.9525, y, z);
+    for (double z = 0.3025; z < 0.5; z += 0.01) downsampler.Add(2.0025, y, z);
+  }
+  ASSERT_TRUE(cache->Put(std::move(downsampler).Build()).ok());
+  NormalFilterOptions options;
+  options.radius = 0.1;
+  options.max_angle_rad = std::atan(5 * 0.02);
+  absl::StatusOr<TileWindow> window = TileWindow::Load(*cache, {0, 0});
+  ASSERT_TRUE(window.ok());
+  const CandidateTile& tile = window->center();
+  TileBits keep(tile.size()), sloped(tile.size());
+  FilterNormals(*window, options, keep, sloped);
+  int floor_beside_wall = 0, tops_edge = 0;
+  for (uint32_t i = 0; i < tile.size(); ++i) {
+    const double x = tile.WorldX(i), y = tile.WorldY(i), z = tile.z[i];
+    if (y < 4.2 || y > 5.8) continue;  // the walls' ends
+    if (z < 0.01) {
+      EXPECT_TRUE(keep.Test(i)) << "floor at x " << x << " y " << y;
+      floor_beside_wall += x > 4.9;
+    } else if (x > 4.9) {
+      EXPECT_FALSE(keep.Test(i)) << "wall at y " << y << " z " << z;
+    } else {
+      EXPECT_FALSE(keep.Test(i)) << "face at y " << y << " z " << z;
+      tops_edge += z > 0.49;
+    }
+  }
+  EXPECT_GT(floor_beside_wall, 40);
+  EXPECT_GT(tops_edge, 100);
+}
+
 TEST(RegionGrowTest, GrowsAcrossTileBordersAndStopsAtSteps) {
   TempDir dir;
   auto cache = *CandidateCache::Create(dir.path() + "/scratch", 64 << 20, 2);
