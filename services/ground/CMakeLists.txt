@@ -7,6 +7,7 @@ add_library(scanforge_ground STATIC
   floor_surface.cc
   ground_options.cc
   ground_segmentation.cc
+  grow_step_map.cc
   normal_filter.cc
   point_spacing.cc
   region_grow.cc

@@ -31,14 +31,18 @@ absl::Status GroundOptions::Validate() const {
         Positive("nu", normal_nu, 100), Positive("grow_radius", grow_radius, 1),
         Positive("grid_resolution", grid_resolution, 1),
         Positive("wall_foot_floor_radius", wall_foot_floor_radius, 1),
-        Positive("range_noise", range_noise, 0.1)}) {
+        Positive("range_noise", range_noise, 0.1),
+        Positive("grow_ring_factor", grow_ring_factor, 100)}) {
     if (!s.ok()) return s;
   }
+  if (!(sparse_grow_radius >= 0 && sparse_grow_radius <= 5)) {
+    return absl::InvalidArgumentError("sparse_grow_radius: must be in [0, 5] m");
+  }
   // Classification fits the floor over the tile's halos, which reach as far as phases 4 and 5.
-  if (wall_foot_floor_radius + voxel_size > std::max(normal_radius, grow_radius)) {
+  if (wall_foot_floor_radius + voxel_size > query_radius()) {
     return absl::InvalidArgumentError(
-        "wall_foot_floor_radius: plus voxel_size, must not exceed the larger of normal_radius "
-        "and grow_radius");
+        "wall_foot_floor_radius: plus voxel_size, must not exceed the largest of normal_radius, "
+        "grow_radius and sparse_grow_radius");
   }
   if (!(wall_foot_tolerance >= 0 && wall_foot_tolerance <= 0.1)) {
     return absl::InvalidArgumentError("wall_foot_tolerance: must be in [0, 0.1] m");

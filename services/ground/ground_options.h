@@ -51,6 +51,12 @@ struct GroundOptions {
   // Phase 5 (§3.3.4): region growing over points closer than τ = 5 cm (3.10), from seeds found
   // within Δ_xy of each virtual point (3.9).
   double grow_radius = 0.05;
+  // Phase 5 (ours): on a survey whose farthest rings lie farther apart than grow_radius steps,
+  // the step at a place is grow_ring_factor × the finest ring spacing a station gives there,
+  // between grow_radius and sparse_grow_radius (GrowStepMap: far from every station). 0 (or
+  // not above grow_radius): grow_radius everywhere, as the thesis.
+  double sparse_grow_radius = 0;
+  double grow_ring_factor = 2.5;
 
   // Classification of the survey points: each takes its voxel's verdict, except in a ground
   // voxel where something not ground rises beside or above it (a wall's or a box's foot, whose
@@ -79,6 +85,9 @@ struct GroundOptions {
   double max_slope() const { return virtual_point_filter.max_slope; }
   // The slope the floor may have locally (phases 3-5): never below I_max.
   double floor_slope() const { return std::max(max_floor_slope, max_slope()); }
+  // The longest step of phase 5, and the largest radius phases 4 and 5 query (the tiles' halos).
+  double max_grow_step() const { return std::max(grow_radius, sparse_grow_radius); }
+  double query_radius() const { return std::max(normal_radius, max_grow_step()); }
   absl::Status Validate() const;
 };
 

@@ -16,6 +16,7 @@
 #include "common/util/memory.h"
 #include "common/util/parallel_for.h"
 #include "services/ground/normal_filter.h"
+#include "services/ground/point_spacing.h"
 #include "services/ground/tile_window.h"
 #include "services/ground/voxel_columns.h"
 #include "services/ground/voxel_downsampler.h"
@@ -195,7 +196,7 @@ TileClasses ClassifyVoxels(const TileWindow& window, const GroundTiles& tiles,
   // Within the halos (radius + voxel ≤ the larger query radius, as Validate checks).
   const double fit_radius =
       std::min(std::max(options.wall_foot_floor_radius, kWallFootFitVoxels * voxel),
-               std::max(options.normal_radius, options.grow_radius) - voxel);
+               options.query_radius() - voxel);
   std::array<const GroundTileState*, 9> states{};
   for (int slot = 0; slot < 9; ++slot) {
     if (window.tile(slot) != nullptr) states[slot] = tiles.Find(window.tile(slot)->layout.tile);
@@ -265,8 +266,9 @@ TileClasses ClassifyVoxels(const TileWindow& window, const GroundTiles& tiles,
 absl::StatusOr<std::unique_ptr<GroundSegmentation>> GroundSegmentation::Create(
     const SurveyReader* survey, const GroundOptions& options, const std::string& scratch_dir) {
   if (absl::Status s = options.Validate(); !s.ok()) return s;
-  if (std::max(options.normal_radius, options.grow_radius) > survey->record().tile_size()) {
-    return absl::InvalidArgumentError("normal_radius, grow_radius: larger than a survey tile");
+  if (options.query_radius() > survey->record().tile_size()) {
+    return absl::InvalidArgumentError(
+        "normal_radius, grow_radius, sparse_grow_radius: larger than a survey tile");
   }
   if (survey->record().tile_size() / options.voxel_size >= CandidateLayout::kMaxVoxelsPerSide) {
     return absl::InvalidArgumentError(absl::StrCat(
@@ -362,7 +364,7 @@ absl::Status GroundSegmentation::CoarseSegmentation(const GroundMonitor& monitor
   PhaseTimer timer(phase);
   const v1::SurveyRecord& record = survey_->record();
   const double tile_size = record.tile_size();
-  const double cell = std::max(options_.normal_radius, options_.grow_radius) / kHaloCells;
+  const double cell = options_.query_radius() / kHaloCells;
   std::atomic<uint64_t> points_in{0}, points_kept{0}, candidates{0};
   std::atomic<size_t> tiles_done{0};
   absl::Mutex mu;
@@ -477,6 +479,13 @@ absl::Status GroundSegmentation::GrowGround(const GroundMonitor& monitor, Ground
   for (const auto& state : tiles_.all()) kept += state->keep.Count();
   RegionGrowOptions options;
   options.radius = options_.grow_radius;
+  std::optional<GrowStepMap> steps;
+  if (options_.sparse_grow_radius > options_.grow_radius) {
+    absl::StatusOr<GrowStepMap> map = SparseGrowSteps(result);
+    if (!map.ok()) return map.status();
+    steps = *std::move(map);
+    options.steps = &*steps;
+  }
   options.max_slope = options_.max_slope();
   options.floor_slope = options_.floor_slope();
   options.max_step = options_.max_floor_step;
@@ -493,6 +502,39 @@ absl::Status GroundSegmentation::GrowGround(const GroundMonitor& monitor, Ground
   phase.cache = cache_->traffic() - traffic;
   result.ground_candidates = *members;
   return WarnUnreached(kept, result);
+}
+
+absl::StatusOr<GrowStepMap> GroundSegmentation::SparseGrowSteps(const GroundResult& result) const {
+  // Each scan's height over its floor from its virtual point; the median of those for a scan
+  // without one.
+  std::vector<double> height(survey_->record().scan_count(), 0);
+  std::vector<double> heights;
+  for (const VirtualPoint& g : result.virtual_points) {
+    if (g.scan < height.size() && g.station_z > g.point.z()) {
+      height[g.scan] = g.station_z - g.point.z();
+      heights.push_back(height[g.scan]);
+    }
+  }
+  double median = SpacingRule().default_height_m;
+  if (!heights.empty()) {
+    std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
+    median = heights[heights.size() / 2];
+  }
+  std::vector<GrowStepMap::Station> stations;
+  for (uint32_t i = 0; i < height.size(); ++i) {
+    absl::StatusOr<v1::ScanRecord> scan = survey_->Scan(i);
+    if (!scan.ok()) return scan.status();
+    if (!scan->has_origin()) continue;
+    stations.push_back({scan->origin().x(), scan->origin().y(), height[i] > 0 ? height[i] : median,
+                        ScanAngularStep(*scan)});
+  }
+  const v1::BoundingBox& bounds = survey_->record().bounds();
+  GrowStepMap::Options options;
+  options.ring_factor = options_.grow_ring_factor;
+  options.min_step = options_.grow_radius;
+  options.max_step = options_.sparse_grow_radius;
+  return GrowStepMap(stations, bounds.min().x(), bounds.min().y(), bounds.max().x(),
+                     bounds.max().y(), options);
 }
 
 std::vector<GroundTileState*> GroundSegmentation::ResidentFirst() const {

@@ -16,6 +16,7 @@
 #include "services/ground/cone_volume.h"
 #include "services/ground/ground_options.h"
 #include "services/ground/ground_tiles.h"
+#include "services/ground/grow_step_map.h"
 #include "services/ground/region_grow.h"
 
 namespace scanforge {
@@ -94,6 +95,8 @@ class GroundSegmentation {
   absl::Status GrowGround(const GroundMonitor& monitor, GroundResult& result);
   absl::Status Rasterize(const std::string& grid_path, GroundResult& result);
   absl::Status WarnUnreached(uint64_t kept, GroundResult& result) const;
+  // Phase 5's step per place on a sparse survey (GroundOptions::sparse_grow_radius).
+  absl::StatusOr<GrowStepMap> SparseGrowSteps(const GroundResult& result) const;
   // Every tile with candidates, those whose whole tile is in memory first.
   std::vector<GroundTileState*> ResidentFirst() const;
 

@@ -14,11 +14,11 @@ constexpr double kFieldOfViewRad2 = 2 * kPi * (150.0 * kPi / 180.0);
 
 double RoundTo(double value, double step) { return std::round(value / step) * step; }
 
+}  // namespace
+
 double RingSpacing(double rho, double h, double step_rad) {
   return (rho * rho + h * h) * step_rad / h;
 }
-
-}  // namespace
 
 std::vector<double> StationReach(const std::vector<v1::ScanRecord>& scans,
                                  const v1::BoundingBox& bounds, const SpacingRule& rule) {
@@ -130,6 +130,10 @@ absl::StatusOr<DerivedLengths> DeriveLengths(const SurveyReader& survey,
   }
   const double radius = std::clamp(rule.ring_factor * widest, rule.min_radius, rule.max_radius);
   out.grow_radius = radius;
+  out.grow_ring_factor = rule.ring_factor;
+  if (rule.ring_factor * widest > rule.max_radius) {
+    out.sparse_grow_radius = std::min(rule.ring_factor * widest, rule.max_sparse_radius);
+  }
   out.normal_radius = std::min(radius, rule.max_normal_radius);
   out.voxel_size =
       std::clamp(RoundTo(radius / rule.radius_per_voxel, 0.0005), rule.min_voxel, rule.max_voxel);

@@ -37,6 +37,11 @@ struct SpacingRule {
   double ring_factor = 2.5;
   double min_radius = 0.05;
   double max_radius = 0.35;
+  // Where ring_factor × the largest ring spacing passes max_radius, the step grows with the
+  // rings place by place (GrowStepMap: only far from every station) up to this. 15 mrad
+  // matrix row: floor not reached 275 -> 111 points, F1 0.9957 -> 0.9967 (one 0.7 m step
+  // everywhere took precision from 0.9985 to 0.9973).
+  double max_sparse_radius = 0.7;
   // The normal radius stops here: a fit over a metre mixes a pallet's top with the floor around
   // it and calls it a slope; points with too few neighbours are left to the grow (thesis). On the
   // simulator at 15 mrad: F1 0.910 at 1 m, 0.977 at 0.3 m, 0.990 at 0.15 m, 0.991 at 0.1 m.
@@ -61,6 +66,8 @@ struct SpacingRule {
 // floor), and the per-scan figures they came from.
 struct DerivedLengths {
   double grow_radius = 0.05;
+  double sparse_grow_radius = 0;  // 0: none needed (GroundOptions::sparse_grow_radius)
+  double grow_ring_factor = 2.5;
   double normal_radius = 0.05;
   double voxel_size = 0.005;
   double grid_resolution = 0.01;
@@ -76,6 +83,10 @@ struct DerivedLengths {
 // unreached.
 std::vector<double> StationReach(const std::vector<v1::ScanRecord>& scans,
                                  const v1::BoundingBox& bounds, const SpacingRule& rule);
+
+// The radial distance between a scanner's floor rings at horizontal distance `rho`, the scanner
+// `h` above the floor with angular step `step_rad`.
+double RingSpacing(double rho, double h, double step_rad);
 
 // One scan's angular step: 2π / columns for a gridded scan (E57 grids, PTX), else from its
 // point count over the scanner's field of view (360° × 150°), which overestimates it by the

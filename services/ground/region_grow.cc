@@ -226,8 +226,11 @@ absl::StatusOr<uint64_t> GrowRegion(const std::vector<GroundSeed>& seeds, Ground
   ClosedCells closed;
   // Whether a member at world (x, y) may still claim a point: some index cell its disc meets
   // is not known to be closed.
+  auto step_at = [&](double x, double y) {
+    return options.steps != nullptr ? static_cast<double>(options.steps->At(x, y)) : options.radius;
+  };
   auto may_claim = [&](double x, double y, const CandidateLayout& layout) {
-    const double r = options.radius;
+    const double r = step_at(x, y);
     const TileCoord low = TileOf(x - r, y - r, layout.tile_size);
     const TileCoord high = TileOf(x + r, y + r, layout.tile_size);
     const int cells = layout.cells();
@@ -295,7 +298,6 @@ absl::StatusOr<uint64_t> GrowRegion(const std::vector<GroundSeed>& seeds, Ground
           open[slot][c] = n;
         }
       }
-      const float r2 = static_cast<float>(options.radius * options.radius);
       // Hands the claimed border points to their tiles and takes the work handed to this tile
       // meanwhile, which is done on the window already loaded: false when there is none. A
       // point whose disc meets only closed cells would claim nothing where it is sent: it is
@@ -323,8 +325,10 @@ absl::StatusOr<uint64_t> GrowRegion(const std::vector<GroundSeed>& seeds, Ground
         const uint32_t k = stack.back();
         stack.pop_back();
         const float kz = tile.z[k];
+        const double r = step_at(tile.WorldX(k), tile.WorldY(k));
+        const float r2 = static_cast<float>(r * r);
         window->ForEachCellRow(
-            tile.WorldX(k), tile.WorldY(k), options.radius,
+            tile.WorldX(k), tile.WorldY(k), r,
             [&](int slot, const CandidateTile& t, int first, int last, float qx, float qy) {
               GroundTileState* state = states[slot];
               for (int c = first; c <= last; ++c) {

@@ -11,6 +11,7 @@
 #include "absl/synchronization/mutex.h"
 #include "services/ground/candidate_cache.h"
 #include "services/ground/ground_tiles.h"
+#include "services/ground/grow_step_map.h"
 #include "services/ground/virtual_point_filter.h"
 
 namespace scanforge {
@@ -63,7 +64,9 @@ class SeedFinder {
 };
 
 struct RegionGrowOptions {
-  double radius = 0.05;       // τ
+  double radius = 0.05;  // τ
+  // Where given, a member steps steps->At(x, y) instead (at least radius, at most max_step()).
+  const GrowStepMap* steps = nullptr;
   double max_slope = 0.02;    // steepest step to a neighbour (I_max, 3.10)
   double floor_slope = 0.02;  // steepest step to a sloped neighbour (a ramp's), >= max_slope
   double max_step = 1e9;      // highest step to a neighbour, m

@@ -98,7 +98,7 @@ TEST_F(GroundJobTest, WritesEveryDeliverable) {
   // Every length left to the spacing was derived from it: the grow step reaches the rings at
   // the far edge of every station's cell (2.5 x the widest ring spacing), the voxel a tenth.
   const v1::GroundLengths& lengths = report->lengths();
-  EXPECT_EQ(lengths.derived_size(), 4);
+  EXPECT_EQ(lengths.derived_size(), 5);
   ASSERT_EQ(lengths.scans_size(), static_cast<int>(survey->record().scan_count()));
   double widest = 0;
   for (const v1::GroundScanSpacing& scan : lengths.scans()) {
@@ -127,6 +127,9 @@ TEST_F(GroundJobTest, WritesEveryDeliverable) {
     widest = std::max(widest, scan.ring_spacing_m());
   }
   EXPECT_NEAR(lengths.grow_radius(), std::clamp(2.5 * widest, 0.05, 0.35), 1e-9);
+  // Past 0.35 m the step grows far from the stations, up to 0.7 m.
+  EXPECT_NEAR(lengths.sparse_grow_radius(), 2.5 * widest > 0.35 ? std::min(2.5 * widest, 0.7) : 0,
+              1e-9);
   EXPECT_EQ(lengths.normal_radius(), std::min(lengths.grow_radius(), 0.1));
   EXPECT_NEAR(lengths.voxel_size(), std::clamp(lengths.grow_radius() / 10, 0.005, 0.025), 0.0005);
 

@@ -53,7 +53,7 @@ TEST_P(GroundMatrixTest, DefaultsHoldTheirScore) {
 INSTANTIATE_TEST_SUITE_P(
     Surveys, GroundMatrixTest,
     ::testing::Values(
-        Cell{"5mrad", 16, 12, 5, 6, 0.997}, Cell{"15mrad", 24, 16, 15, 8, 0.993},
+        Cell{"5mrad", 16, 12, 5, 6, 0.997}, Cell{"15mrad", 24, 16, 15, 8, 0.996},
         Cell{"registration_tilt", 16, 12, 5, 6, 0.997,
              [](simulate::SurveyOptions& s) {
                s.max_registration_shift = 0.002;

@@ -15,6 +15,7 @@
 #include "services/ground/candidate_cache.h"
 #include "services/ground/cone_volume.h"
 #include "services/ground/ground_segmentation.h"
+#include "services/ground/grow_step_map.h"
 #include "services/ground/normal_filter.h"
 #include "services/ground/point_spacing.h"
 #include "services/ground/region_grow.h"
@@ -73,6 +74,26 @@ TEST(PointSpacingTest, AngularStepFromTheGridOrThePointCount) {
   loose.set_point_count(static_cast<uint64_t>(2 * M_PI * 150 * M_PI / 180 / 1e-4));
   EXPECT_NEAR(ScanAngularStep(loose), 0.01, 1e-6);
   EXPECT_EQ(ScanAngularStep(v1::ScanRecord()), 0);
+}
+
+// Rings (ρ² + h²) ω / h apart: at h = 1.5 m, ω = 15 mrad, 0.1125 m at 3 m, 0.225 m at 4.5 m.
+TEST(GrowStepMapTest, StepGrowsWithTheFinestStationsRingSpacing) {
+  GrowStepMap::Options options;
+  options.ring_factor = 2.5;
+  options.min_step = 0.35;
+  options.max_step = 0.7;
+  options.cell = 0.25;
+  const GrowStepMap one({{0.125, 0.125, 1.5, 0.015}}, -20, -20, 20, 20, options);
+  EXPECT_FLOAT_EQ(one.At(0.125, 0.125), 0.35f);          // under the station: τ
+  EXPECT_FLOAT_EQ(one.At(3.125, 0.125), 0.35f);          // 2.5 × 0.1125 < τ
+  EXPECT_NEAR(one.At(4.625, 0.125), 2.5 * 0.225, 1e-6);  // ρ = 4.5
+  EXPECT_FLOAT_EQ(one.At(10.125, 0.125), 0.7f);          // capped
+  EXPECT_FLOAT_EQ(one.At(30, 0), 0.7f);                  // outside the footprint
+  // A second, denser station (5 mrad) 6 m away decides the places it rings more finely.
+  const GrowStepMap two({{0.125, 0.125, 1.5, 0.015}, {6.125, 0.125, 1.5, 0.005}}, -20, -20, 20, 20,
+                        options);
+  EXPECT_FLOAT_EQ(two.At(4.625, 0.125), 0.35f);           // 1.5 m from the second
+  EXPECT_NEAR(two.At(-4.375, 0.125), 2.5 * 0.225, 1e-6);  // the first's side
 }
 
 TEST(ConeVolumeTest, IntersectionOfDoubleCones) {

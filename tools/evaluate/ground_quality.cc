@@ -375,6 +375,8 @@ absl::StatusOr<GroundQuality> EvaluateGround(const simulate::SurveyOptions& scen
     quality.options.voxel_size = lengths->voxel_size;
     quality.options.normal_radius = lengths->normal_radius;
     quality.options.grow_radius = lengths->grow_radius;
+    quality.options.sparse_grow_radius = lengths->sparse_grow_radius;
+    quality.options.grow_ring_factor = lengths->grow_ring_factor;
     quality.options.grid_resolution = lengths->grid_resolution;
   }
   absl::StatusOr<std::unique_ptr<GroundSegmentation>> segmentation =

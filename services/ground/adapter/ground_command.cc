@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "common/cli/command_errors.h"
 #include "common/cli/flag_set.h"
@@ -22,10 +23,14 @@ void PrintReport(const std::string& out, const v1::GroundReport& report) {
     std::fprintf(stderr, "warning: %s\n", warning.c_str());
   }
   const v1::GroundLengths& l = report.lengths();
+  const std::string sparse =
+      l.sparse_grow_radius() > l.grow_radius()
+          ? absl::StrFormat(" (up to %.3g m far from the stations)", l.sparse_grow_radius())
+          : "";
   std::fprintf(stderr,
-               "lengths: voxel %.4g m, normal radius %.3g m, grow step %.3g m, grid %.3g m%s%s\n",
-               l.voxel_size(), l.normal_radius(), l.grow_radius(), l.grid_resolution(),
-               l.derived().empty() ? "" : "; from the point spacing: ",
+               "lengths: voxel %.4g m, normal radius %.3g m, grow step %.3g m%s, grid %.3g m%s%s\n",
+               l.voxel_size(), l.normal_radius(), l.grow_radius(), sparse.c_str(),
+               l.grid_resolution(), l.derived().empty() ? "" : "; from the point spacing: ",
                absl::StrJoin(l.derived(), ", ").c_str());
   for (const v1::GroundPhaseReport& phase : report.phases()) {
     std::fprintf(stderr, "%-20s %12llu -> %12llu points %8.2f s\n", phase.name().c_str(),

@@ -235,6 +235,8 @@ absl::StatusOr<GroundOptions> WithDerivedLengths(const SurveyReader& survey,
     take(d.voxel_size, g.voxel_size, lengths->voxel_size, "voxel_size");
     take(d.normal_radius, g.normal_radius, lengths->normal_radius, "normal_radius");
     take(d.grow_radius, g.grow_radius, lengths->grow_radius, "grow_radius");
+    take(d.grow_radius, g.sparse_grow_radius, lengths->sparse_grow_radius, "sparse_grow_radius");
+    if (d.grow_radius) g.grow_ring_factor = lengths->grow_ring_factor;
     take(d.grid_resolution, g.grid_resolution, lengths->grid_resolution, "grid_resolution");
     for (const ScanSpacing& s : lengths->scans) {
       v1::GroundScanSpacing* out = report.add_scans();
@@ -251,6 +253,7 @@ absl::StatusOr<GroundOptions> WithDerivedLengths(const SurveyReader& survey,
   report.set_voxel_size(g.voxel_size);
   report.set_normal_radius(g.normal_radius);
   report.set_grow_radius(g.grow_radius);
+  report.set_sparse_grow_radius(g.sparse_grow_radius);
   report.set_grid_resolution(g.grid_resolution);
   return g;
 }
