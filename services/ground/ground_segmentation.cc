@@ -26,8 +26,20 @@ namespace {
 
 constexpr double kRegionCell = 1.0;  // m: the cone set is pruned per square of this size
 constexpr int64_t kMaxGridCells = int64_t{1} << 31;
-// Index cells are the largest query radius over this, and halos this many cells deep.
+// Index cells are the larger of the normal radius and τ over this: halos at least this deep.
 constexpr int kHaloCells = 2;
+
+// Index cells are sized for the normal fit and the step most of the floor takes; the halos are
+// as deep as the longest step reaches (a sparse survey's far steps: GrowStepMap), so that one
+// member far from the stations does not make every query scan cells twice as wide.
+double IndexCell(const GroundOptions& options) {
+  return std::max(options.normal_radius, options.grow_radius) / kHaloCells;
+}
+int HaloCells(const GroundOptions& options) {
+  return std::max(kHaloCells,
+                  static_cast<int>(std::ceil(options.query_radius() / IndexCell(options) - 1e-9)));
+}
+
 // Warn when more than 1 / kUnreachedWarning of the level candidates are not reached, in areas
 // of at least kUnreachedFloorCells cells of kRegionCell² (a pallet's or a box's top covers up
 // to 4).
@@ -275,9 +287,8 @@ absl::StatusOr<std::unique_ptr<GroundSegmentation>> GroundSegmentation::Create(
         "voxel_size: ", options.voxel_size, " m cuts a ", survey->record().tile_size(),
         " m tile into more than ", CandidateLayout::kMaxVoxelsPerSide, " voxels a side"));
   }
-  // Halos as deep as the neighbourhood queries reach, in index cells of half that radius.
   absl::StatusOr<std::unique_ptr<CandidateCache>> cache =
-      CandidateCache::Create(scratch_dir, options.tile_cache_bytes, kHaloCells);
+      CandidateCache::Create(scratch_dir, options.tile_cache_bytes, HaloCells(options));
   if (!cache.ok()) return cache.status();
   return std::unique_ptr<GroundSegmentation>(
       new GroundSegmentation(survey, options, *std::move(cache)));
@@ -364,7 +375,7 @@ absl::Status GroundSegmentation::CoarseSegmentation(const GroundMonitor& monitor
   PhaseTimer timer(phase);
   const v1::SurveyRecord& record = survey_->record();
   const double tile_size = record.tile_size();
-  const double cell = options_.query_radius() / kHaloCells;
+  const double cell = IndexCell(options_);
   std::atomic<uint64_t> points_in{0}, points_kept{0}, candidates{0};
   std::atomic<size_t> tiles_done{0};
   absl::Mutex mu;
