@@ -93,7 +93,21 @@ TEST_F(GroundJobTest, WritesEveryDeliverable) {
   EXPECT_EQ(report->survey_points(), survey->record().point_count());
   // Walls and ceiling hold most returns; the floor some 10 % in this hall.
   EXPECT_GT(report->ground_points(), report->survey_points() / 20);
-  EXPECT_EQ(report->phases_size(), 5);
+  // Phases 1-6 (the virtual point filter inside the first), then the job's classification, gap
+  // filling and maps; the floor's area and what those last two cost per 1000 m² of it.
+  ASSERT_EQ(report->phases_size(), 8);
+  EXPECT_EQ(report->phases(5).name(), "classify");
+  EXPECT_EQ(report->phases(5).points_out(), report->ground_points());
+  EXPECT_EQ(report->phases(7).name(), "maps");
+  const v1::GroundGridReport& area = report->grid();
+  EXPECT_NEAR(area.floor_area_m2(),
+              (area.cells_measured() + area.cells_interpolated() + area.cells_filled()) *
+                  area.resolution() * area.resolution(),
+              1e-6);
+  EXPECT_NEAR(
+      area.area_seconds_per_1000_m2(),
+      (report->phases(6).seconds() + report->phases(7).seconds()) / area.floor_area_m2() * 1e3,
+      1e-9);
   EXPECT_EQ(report->virtual_points_size(), static_cast<int>(survey->record().scan_count()));
   // Every length left to the spacing was derived from it: the grow step reaches the rings at
   // the far edge of every station's cell (2.5 x the widest ring spacing), the voxel a tenth.

@@ -106,7 +106,7 @@ TEST(GroundIntegrationTest, SimulatedSurveyIngestedThenSegmented) {
   EXPECT_EQ(report.survey_id(), ingested.survey_id());
   EXPECT_EQ(report.survey_points(), ingested.point_count());
   EXPECT_GT(report.ground_points(), 0u);
-  EXPECT_EQ(report.phases_size(), 5);
+  EXPECT_EQ(report.phases_size(), 8);  // phases 1-6, classify, gap_filling, maps
 
   // A survey that does not exist fails at once, naming it.
   params.set_survey_id("no-such-survey");

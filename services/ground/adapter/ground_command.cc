@@ -37,6 +37,10 @@ void PrintReport(const std::string& out, const v1::GroundReport& report) {
                  static_cast<unsigned long long>(phase.points_in()),
                  static_cast<unsigned long long>(phase.points_out()), phase.seconds());
   }
+  if (report.grid().floor_area_m2() > 0) {
+    std::fprintf(stderr, "floor %.0f m² in the grid; gap filling and maps %.3f s per 1000 m²\n",
+                 report.grid().floor_area_m2(), report.grid().area_seconds_per_1000_m2());
+  }
   std::printf(
       "%s: %llu of %llu points ground, %d regions beyond %.1f mm, %.1f s (%.2f M points/s)\n",
       out.c_str(), static_cast<unsigned long long>(report.ground_points()),

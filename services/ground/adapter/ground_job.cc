@@ -286,6 +286,17 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
   ReportVirtualPoints(*result, report);
   for (const std::string& w : result->warnings) report.add_warnings(w);
 
+  // The job's own steps after phases 1-6, timed like them: what a small or sparse survey pays
+  // for its area (the grid passes, the gap filling, the maps) rather than for its points.
+  std::vector<GroundPhase> steps;
+  auto step_start = std::chrono::steady_clock::now();
+  auto end_step = [&](const char* name, uint64_t in, uint64_t out) {
+    const auto now = std::chrono::steady_clock::now();
+    steps.push_back(
+        GroundPhase{name, in, out, std::chrono::duration<double>(now - step_start).count()});
+    step_start = now;
+  };
+
   // The colour scale of the ground E57 and the height map: the measured cells' heights, so that
   // the points can be written while the candidates are still in memory, before the gap filling.
   const GridFrame& frame = result->grid;
@@ -362,6 +373,7 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
     if (absl::Status s = writer->Finish(); !s.ok()) return s;
   }
   report.set_ground_points(ground_points);
+  end_step("classify", result->survey_points, ground_points);
   // The candidates are not needed past the classification; the maps get their memory.
   segmentation->reset();
   ReleaseFreeMemory();
@@ -390,6 +402,9 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
   grid.set_cells_empty(fill->cells_left_empty);
   grid.set_holes_filled(fill->holes_filled);
   grid.set_fill_seconds(fill->seconds);
+  const uint64_t cells = static_cast<uint64_t>(frame.width) * frame.height;
+  const uint64_t floor_cells = static_cast<uint64_t>(fill->cells_measured + fill->cells_filled);
+  end_step("gap_filling", cells, floor_cells);
   grid.set_min_z(low);
   grid.set_max_z(high);
 
@@ -446,6 +461,13 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
     if (absl::Status s = CheckFlatness(**filled, options, report); !s.ok()) return s;
   }
 
+  end_step("maps", cells, cells);
+  const double floor_m2 = static_cast<double>(floor_cells) * frame.resolution * frame.resolution;
+  grid.set_floor_area_m2(floor_m2);
+  if (floor_m2 > 0) {
+    grid.set_area_seconds_per_1000_m2((steps[1].seconds + steps[2].seconds) / floor_m2 * 1e3);
+  }
+  result->phases.insert(result->phases.end(), steps.begin(), steps.end());
   for (const GroundPhase& phase : result->phases) {
     v1::GroundPhaseReport& out = *report.add_phases();
     out.set_name(phase.name);
