@@ -111,6 +111,10 @@ absl::Status RocksDatabase::Scan(Column column, absl::string_view begin, absl::s
   // out of the block cache, they do not evict what point lookups use, and a pass over a large
   // survey does not leave the cache full.
   read_options.fill_cache = false;
+  // Tile blocks carry checksums of their own, which SurveyReader verifies (with the blocks'
+  // count against the survey's record): RocksDB's, in software CRC32 on this build, would read
+  // every byte a second time.
+  read_options.verify_checksums = column != Column::kTiles;
   rocksdb::Slice lower(begin.data(), begin.size());
   rocksdb::Slice upper(end.data(), end.size());
   read_options.iterate_lower_bound = &lower;

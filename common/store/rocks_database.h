@@ -49,7 +49,8 @@ class RocksDatabase {
   absl::Status Write(rocksdb::WriteBatch* batch);
   absl::StatusOr<std::optional<std::string>> Get(Column column, absl::string_view key);
   // Visits [begin, end) with both bounds set on the iterator, so a scan never walks past its
-  // range over tombstones.
+  // range over tombstones. Scans of kTiles leave the checking of what they read to the reader
+  // (common/survey/survey_reader.h); Get always verifies.
   absl::Status Scan(Column column, absl::string_view begin, absl::string_view end,
                     ScanVisitor visit);
 

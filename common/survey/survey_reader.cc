@@ -2,7 +2,6 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/survey/survey_writer.h"
-#include "common/survey/tile_block.h"
 
 namespace scanforge {
 namespace {
@@ -105,7 +104,8 @@ std::vector<TileCoord> SurveyReader::TilesIn(double min_x, double min_y, double 
 }
 
 absl::Status SurveyReader::ReadRange(const std::string& begin, const std::string& end,
-                                     TileCoord tile, TileBlockVisitor visit) const {
+                                     TileCoord tile, TileColumns columns, TileBlockVisitor visit,
+                                     RangeCount* count) const {
   const size_t prefix = GenerationPrefix(record_.id(), record_.generation()).size();
   const Eigen::Vector3d origin(tile.tx * record_.tile_size(), tile.ty * record_.tile_size(), 0);
   absl::Status visit_status;
@@ -113,14 +113,27 @@ absl::Status SurveyReader::ReadRange(const std::string& begin, const std::string
       store_->Scan(Family::kTiles, begin, end, [&](absl::string_view key, absl::string_view value) {
         std::optional<TileBlockKey> parsed = DecodeTileBlockKey(key, prefix);
         if (!parsed.has_value() || parsed->part != TilePart::kPoints) return true;
+        const std::string what = absl::StrCat("survey ", record_.id(), " tile ", tile.tx, ",",
+                                              tile.ty, " block ", parsed->block);
+        // The scan did not verify the store's checksums: a block without its own is read again.
+        std::optional<std::string> verified;
+        if (!TileBlockSelfChecked(value)) {
+          absl::StatusOr<std::optional<std::string>> again = store_->Get(Family::kTiles, key);
+          if (!again.ok() || !again->has_value()) {
+            visit_status =
+                again.ok() ? absl::DataLossError(absl::StrCat(what, ": vanished")) : again.status();
+            return false;
+          }
+          verified = **std::move(again);
+        }
         absl::StatusOr<PointBlock> points =
-            DecodeTileBlock(value, origin,
-                            absl::StrCat("survey ", record_.id(), " tile ", tile.tx, ",", tile.ty,
-                                         " block ", parsed->block));
+            DecodeTileBlock(verified.has_value() ? *verified : value, origin, what, columns);
         if (!points.ok()) {
           visit_status = points.status();
           return false;
         }
+        ++count->blocks;
+        count->points += points->size();
         PointBlock kept;
         const PointBlock& yielded = Filter(parsed->scan, tile, *points, &kept);
         // A block cleaned away entirely is not there for the services.
@@ -131,20 +144,45 @@ absl::Status SurveyReader::ReadRange(const std::string& begin, const std::string
   return visit_status;
 }
 
-absl::Status SurveyReader::ReadTile(TileCoord tile, TileBlockVisitor visit) const {
+absl::Status SurveyReader::ReadTile(TileCoord tile, TileBlockVisitor visit,
+                                    TileColumns columns) const {
   const std::string begin = TilePrefix(record_.id(), record_.generation(), tile);
-  return ReadRange(begin, PrefixEnd(begin), tile, visit);
+  RangeCount count;
+  if (absl::Status s = ReadRange(begin, PrefixEnd(begin), tile, columns, visit, &count); !s.ok()) {
+    return s;
+  }
+  RangeCount expected;
+  for (const v1::TileSummary& summary : record_.tiles()) {
+    if (summary.tx() == tile.tx && summary.ty() == tile.ty) {
+      expected = {summary.blocks(), summary.point_count()};
+    }
+  }
+  if (count.blocks != expected.blocks || count.points != expected.points) {
+    return absl::DataLossError(absl::StrCat("survey ", record_.id(), " tile ", tile.tx, ",",
+                                            tile.ty, ": stored blocks hold ", count.blocks,
+                                            " blocks and ", count.points, " points, its summary ",
+                                            expected.blocks, " and ", expected.points));
+  }
+  return absl::OkStatus();
 }
 
 absl::Status SurveyReader::ReadScan(
     uint32_t scan, absl::FunctionRef<absl::Status(const PointBlock&)> visit) const {
+  absl::StatusOr<v1::ScanRecord> record = Scan(scan);
+  if (!record.ok()) return record.status();
+  RangeCount count;
   for (const v1::TileSummary& summary : record_.tiles()) {
     const TileCoord tile{summary.tx(), summary.ty()};
     const std::string begin = TileScanPrefix(record_.id(), record_.generation(), tile, scan);
-    absl::Status status =
-        ReadRange(begin, PrefixEnd(begin), tile,
-                  [&](uint32_t, const PointBlock& points) { return visit(points); });
+    absl::Status status = ReadRange(
+        begin, PrefixEnd(begin), tile, TileColumns::kAll,
+        [&](uint32_t, const PointBlock& points) { return visit(points); }, &count);
     if (!status.ok()) return status;
+  }
+  if (count.points != record->point_count()) {
+    return absl::DataLossError(absl::StrCat("survey ", record_.id(), " scan ", scan,
+                                            ": stored blocks hold ", count.points,
+                                            " points, its record ", record->point_count()));
   }
   return absl::OkStatus();
 }

@@ -55,10 +55,14 @@ absl::StatusOr<std::shared_ptr<const CorridorIndex>> SurveyCorridors::Corridor(
   const CorridorFilter filter(*floor_, bounds, options_.floor_margin);
   std::vector<std::vector<Eigen::Vector3d>> per_tile(tiles.size());
   absl::Status read = ParallelFor(tiles.size(), options_.threads, [&](size_t t) {
-    return survey_->ReadTile(tiles[t], [&](uint32_t, const PointBlock& block) {
-      filter.Select(block, per_tile[t]);
-      return absl::OkStatus();
-    });
+    // The environment is positions alone: the attributes' frames are not decompressed.
+    return survey_->ReadTile(
+        tiles[t],
+        [&](uint32_t, const PointBlock& block) {
+          filter.Select(block, per_tile[t]);
+          return absl::OkStatus();
+        },
+        TileColumns::kCoordinates);
   });
   if (!read.ok()) return read;
   auto index = std::make_shared<const CorridorIndex>(

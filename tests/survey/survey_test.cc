@@ -1,5 +1,9 @@
-#include <cmath>
+#include <zstd.h>
 
+#include <cmath>
+#include <cstring>
+
+#include "absl/base/internal/endian.h"
 #include "common/store/local_store.h"
 #include "common/survey/survey_reader.h"
 #include "common/survey/survey_writer.h"
@@ -105,6 +109,140 @@ TEST(TileBlockTest, RoundTripsWithinAMicrometre) {
   EXPECT_EQ(DecodeTileBlock(truncated, origin, "t2").status().code(), absl::StatusCode::kDataLoss);
 }
 
+// A block of `n` points with every column, offsets from the origin exact in float32.
+PointBlock FullBlock(int n) {
+  PointBlock block;
+  block.Reset(kFieldIntensity | kFieldColor | kFieldRowColumn | kFieldClassification);
+  for (int i = 0; i < n; ++i) {
+    block.x.push_back(120.0 + i * 0.0625);
+    block.y.push_back(-40.0 + (i % 77) * 0.125);
+    block.z.push_back(2.5 - (i % 13) * 0.25);
+    block.intensity.push_back(static_cast<float>(i % 2));  // exact in 16 bits
+    block.red.push_back(i % 256);
+    block.green.push_back((i * 3) % 256);
+    block.blue.push_back((i * 7) % 256);
+    block.row.push_back(i);
+    block.column.push_back(-i);
+    block.classification.push_back(i % 3);
+  }
+  return block;
+}
+
+// A block as version 1 wrote it (one frame, no checksum), for the tiles stored before version 2.
+std::string EncodeVersion1(const PointBlock& block, const Eigen::Vector3d& origin) {
+  const size_t n = block.size();
+  std::string raw;
+  const std::vector<double>* axes[3] = {&block.x, &block.y, &block.z};
+  for (int axis = 0; axis < 3; ++axis) {
+    for (size_t i = 0; i < n; ++i) {
+      const float offset = static_cast<float>((*axes[axis])[i] - origin[axis]);
+      raw.append(reinterpret_cast<const char*>(&offset), sizeof(offset));
+    }
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const uint16_t intensity = static_cast<uint16_t>(std::lround(block.intensity[i] * 65535.f));
+    raw.append(reinterpret_cast<const char*>(&intensity), sizeof(intensity));
+  }
+  for (const std::vector<uint8_t>* colour : {&block.red, &block.green, &block.blue}) {
+    raw.append(reinterpret_cast<const char*>(colour->data()), n);
+  }
+  raw.append(reinterpret_cast<const char*>(block.row.data()), n * sizeof(int32_t));
+  raw.append(reinterpret_cast<const char*>(block.column.data()), n * sizeof(int32_t));
+  raw.append(reinterpret_cast<const char*>(block.classification.data()), n);
+  std::string out(13 + ZSTD_compressBound(raw.size()), '\0');
+  std::memcpy(out.data(), "SFTB", 4);
+  out[4] = 1;
+  absl::little_endian::Store32(out.data() + 5, static_cast<uint32_t>(n));
+  absl::little_endian::Store32(out.data() + 9, block.fields);
+  out.resize(13 + ZSTD_compress(out.data() + 13, out.size() - 13, raw.data(), raw.size(), 1));
+  return out;
+}
+
+TEST(TileBlockTest, CoordinatesAloneAreTheSameCoordinates) {
+  const PointBlock block = FullBlock(3000);
+  const Eigen::Vector3d origin(120, -40, 0);
+  const std::string bytes = EncodeTileBlock(block, origin);
+  EXPECT_TRUE(TileBlockSelfChecked(bytes));
+  absl::StatusOr<PointBlock> all = DecodeTileBlock(bytes, origin, "all");
+  absl::StatusOr<PointBlock> xyz = DecodeTileBlock(bytes, origin, "xyz", TileColumns::kCoordinates);
+  ASSERT_TRUE(all.ok()) << all.status();
+  ASSERT_TRUE(xyz.ok()) << xyz.status();
+  EXPECT_EQ(xyz->fields, 0u);
+  EXPECT_TRUE(xyz->ColumnsConsistent());
+  EXPECT_TRUE(xyz->red.empty());
+  EXPECT_EQ(xyz->x, all->x);
+  EXPECT_EQ(xyz->y, all->y);
+  EXPECT_EQ(xyz->z, all->z);
+  EXPECT_EQ(all->x, block.x);
+}
+
+bool SameBlock(const PointBlock& a, const PointBlock& b) {
+  return a.fields == b.fields && a.x == b.x && a.y == b.y && a.z == b.z &&
+         a.intensity == b.intensity && a.red == b.red && a.green == b.green && a.blue == b.blue &&
+         a.row == b.row && a.column == b.column && a.classification == b.classification;
+}
+
+TEST(TileBlockTest, AFlippedByteIsDataLossOrChangesNothing) {
+  const PointBlock block = FullBlock(100);
+  const Eigen::Vector3d origin(120, -40, 0);
+  const std::string bytes = EncodeTileBlock(block, origin);
+  const PointBlock all = *DecodeTileBlock(bytes, origin, "t");
+  const PointBlock xyz = *DecodeTileBlock(bytes, origin, "t", TileColumns::kCoordinates);
+  const size_t coordinates_end = 17 + absl::little_endian::Load32(bytes.data() + 13);
+  int lost_coordinates = 0;
+  for (size_t at = 0; at < bytes.size(); ++at) {
+    std::string flipped = bytes;
+    flipped[at] ^= 0x10;
+    for (TileColumns columns : {TileColumns::kAll, TileColumns::kCoordinates}) {
+      absl::StatusOr<PointBlock> back = DecodeTileBlock(flipped, origin, "t", columns);
+      if (back.ok()) {
+        ASSERT_TRUE(SameBlock(*back, columns == TileColumns::kAll ? all : xyz)) << "byte " << at;
+      } else {
+        ASSERT_EQ(back.status().code(), absl::StatusCode::kDataLoss) << back.status();
+        lost_coordinates += columns == TileColumns::kCoordinates && at < coordinates_end;
+      }
+    }
+  }
+  // Nearly every byte of the coordinates is one that matters.
+  EXPECT_GT(lost_coordinates, static_cast<int>(coordinates_end * 9 / 10));
+
+  // A frame whose checksum flag is cleared would decompress unchecked: refused.
+  std::string unflagged = bytes;
+  unflagged[17 + 4] = static_cast<char>(unflagged[17 + 4] & ~(1 << 2));
+  EXPECT_EQ(DecodeTileBlock(unflagged, origin, "t", TileColumns::kCoordinates).status().code(),
+            absl::StatusCode::kDataLoss);
+  // Fields that keep the attributes' length (colour for intensity and class) still disagree
+  // with the checked copy.
+  PointBlock uncoloured = FullBlock(100);
+  uncoloured.fields = kFieldIntensity | kFieldRowColumn | kFieldClassification;
+  uncoloured.red.clear();
+  uncoloured.green.clear();
+  uncoloured.blue.clear();
+  std::string refielded = EncodeTileBlock(uncoloured, origin);
+  absl::little_endian::Store32(refielded.data() + 9, kFieldColor | kFieldRowColumn);
+  EXPECT_EQ(DecodeTileBlock(refielded, origin, "t").status().code(), absl::StatusCode::kDataLoss);
+}
+
+TEST(TileBlockTest, ReadsVersion1) {
+  const PointBlock block = FullBlock(2000);
+  const Eigen::Vector3d origin(120, -40, 0);
+  const std::string bytes = EncodeVersion1(block, origin);
+  EXPECT_FALSE(TileBlockSelfChecked(bytes));
+  absl::StatusOr<PointBlock> all = DecodeTileBlock(bytes, origin, "v1");
+  ASSERT_TRUE(all.ok()) << all.status();
+  EXPECT_EQ(all->fields, block.fields);
+  EXPECT_EQ(all->x, block.x);
+  EXPECT_EQ(all->z, block.z);
+  EXPECT_EQ(all->intensity, block.intensity);
+  EXPECT_EQ(all->blue, block.blue);
+  EXPECT_EQ(all->column, block.column);
+  EXPECT_EQ(all->classification, block.classification);
+  absl::StatusOr<PointBlock> xyz = DecodeTileBlock(bytes, origin, "v1", TileColumns::kCoordinates);
+  ASSERT_TRUE(xyz.ok()) << xyz.status();
+  EXPECT_EQ(xyz->y, block.y);
+  EXPECT_EQ(xyz->fields, 0u);
+}
+
 TEST(TileKeyTest, OrdersTilesScansAndBlocks) {
   const std::string a = EncodeTileBlockKey("s", "g", {{-1, 5}, 0, 9, TilePart::kPoints});
   const std::string b = EncodeTileBlockKey("s", "g", {{0, -3}, 0, 0, TilePart::kPoints});
@@ -187,6 +325,87 @@ TEST_F(SurveyTest, TilesScansAndReadsThemBack) {
   EXPECT_GT(total, 1000u);
   EXPECT_EQ(at_floor, total);
   EXPECT_EQ(reader->Scan(7).status().code(), absl::StatusCode::kNotFound);
+}
+
+// The stored tile blocks of the committed survey, key and value.
+std::vector<std::pair<std::string, std::string>> StoredBlocks(Store& store) {
+  std::vector<std::pair<std::string, std::string>> blocks;
+  EXPECT_TRUE(store
+                  .Scan(Family::kTiles, "", "",
+                        [&](absl::string_view key, absl::string_view value) {
+                          blocks.emplace_back(key, value);
+                          return true;
+                        })
+                  .ok());
+  return blocks;
+}
+
+absl::Status ReadEveryTile(const SurveyReader& reader, uint64_t* points) {
+  for (const TileCoord& tile : reader.Tiles()) {
+    absl::Status s = reader.ReadTile(tile, [&](uint32_t, const PointBlock& block) {
+      *points += block.size();
+      return absl::OkStatus();
+    });
+    if (!s.ok()) return s;
+  }
+  return absl::OkStatus();
+}
+
+TEST_F(SurveyTest, ALostOrDamagedBlockIsDataLoss) {
+  WriteSurvey("g1", 2, 5000);
+  const std::vector<std::pair<std::string, std::string>> blocks = StoredBlocks(*store_);
+  ASSERT_GT(blocks.size(), 2u);
+  absl::StatusOr<SurveyReader> reader = SurveyReader::Open(store_.get(), "s1");
+  ASSERT_TRUE(reader.ok());
+  uint64_t points = 0;
+  ASSERT_TRUE(ReadEveryTile(*reader, &points).ok());
+  EXPECT_EQ(points, 10000u);
+
+  StoreWrite lose{Family::kTiles, blocks[1].first, "", true};
+  ASSERT_TRUE(store_->Write(Fence{}, {&lose, 1}).ok());
+  absl::Status lost = ReadEveryTile(*reader, &points);
+  EXPECT_EQ(lost.code(), absl::StatusCode::kDataLoss) << lost;
+  EXPECT_NE(lost.message().find("summary"), std::string::npos) << lost;
+  absl::Status scans = absl::OkStatus();
+  for (uint32_t scan = 0; scan < 2 && scans.ok(); ++scan) {
+    scans = reader->ReadScan(scan, [](const PointBlock&) { return absl::OkStatus(); });
+  }
+  EXPECT_EQ(scans.code(), absl::StatusCode::kDataLoss) << scans;
+
+  std::string damaged = blocks[1].second;
+  damaged[damaged.size() / 3] ^= 0x01;
+  StoreWrite damage{Family::kTiles, blocks[1].first, damaged, false};
+  ASSERT_TRUE(store_->Write(Fence{}, {&damage, 1}).ok());
+  absl::Status bad = ReadEveryTile(*reader, &points);
+  EXPECT_EQ(bad.code(), absl::StatusCode::kDataLoss) << bad;
+  EXPECT_NE(bad.message().find("corrupt tile block"), std::string::npos) << bad;
+}
+
+TEST_F(SurveyTest, ReadsBlocksStoredWithoutChecksums) {
+  WriteSurvey("g1", 1, 4000);
+  absl::StatusOr<SurveyReader> reader = SurveyReader::Open(store_.get(), "s1");
+  ASSERT_TRUE(reader.ok());
+  uint64_t before = 0;
+  ASSERT_TRUE(ReadEveryTile(*reader, &before).ok());
+  // Every block rewritten as version 1 wrote it (the blocks are whole tiles' worth of a scan:
+  // decoded and encoded again about their tile's origin).
+  const double size = reader->record().tile_size();
+  for (const auto& [key, value] : StoredBlocks(*store_)) {
+    const size_t prefix = GenerationPrefix("s1", "g1").size();
+    std::optional<TileBlockKey> parsed = DecodeTileBlockKey(key, prefix);
+    ASSERT_TRUE(parsed.has_value());
+    const Eigen::Vector3d origin(parsed->tile.tx * size, parsed->tile.ty * size, 0);
+    absl::StatusOr<PointBlock> block = DecodeTileBlock(value, origin, "test");
+    ASSERT_TRUE(block.ok());
+    block->classification.assign(block->size(), 0);
+    block->red = block->green = block->blue = block->classification;
+    block->fields |= kFieldColor | kFieldClassification;
+    StoreWrite legacy{Family::kTiles, key, EncodeVersion1(*block, origin), false};
+    ASSERT_TRUE(store_->Write(Fence{}, {&legacy, 1}).ok());
+  }
+  uint64_t after = 0;
+  ASSERT_TRUE(ReadEveryTile(*reader, &after).ok());
+  EXPECT_EQ(after, before);
 }
 
 TEST_F(SurveyTest, OnlyTheCommittedGenerationIsTheSurvey) {
