@@ -23,6 +23,7 @@
 #include "bench/collision/fcl_peer.h"
 #include "bench/collision/gateway_latency.h"
 #include "common/util/file.h"
+#include "common/util/parallel_for.h"
 #include "services/collision/adapter/collision_service.h"
 #include "services/collision/corridor_sources.h"
 #include "services/collision/exchange_json.h"
@@ -272,20 +273,24 @@ int Run() {
   if (!environment.ok()) return 1;
   const std::vector<Eigen::Vector3d>& points = (*environment)->points();
   const double cell = CorridorOptions().index_cell;
-  // Timed from points already in their vectors (as a corridor has them when it builds).
-  const double one_thread = BestOf(3, [&] {
-    std::vector<Eigen::Vector3d> copy = points;
-    const auto started = Clock::now();
-    CorridorIndex::Build(std::move(copy), cell);
-    return SecondsSince(started);
-  });
-  // As the service builds a corridor: from its tiles' points (here 8 parts), on 2 threads.
+  // Timed from points already in memory (as the octree is).
+  const double one_thread = BestOf(3, [&] { CorridorIndex::Build(points, cell); });
+  // As the service builds a corridor: its builder filled from the tiles' points (here 8 parts)
+  // on 2 threads, on the grid of the points' box (the corridor's, in the service).
+  Eigen::Vector3d box_lo = points[0], box_hi = points[0];
+  for (const Eigen::Vector3d& p : points) {
+    box_lo = box_lo.cwiseMin(p);
+    box_hi = box_hi.cwiseMax(p);
+  }
   const double two_threads = BestOf(3, [&] {
-    std::vector<std::vector<Eigen::Vector3d>> parts(8);
-    for (size_t i = 0; i < points.size(); ++i) parts[i * 8 / points.size()].push_back(points[i]);
-    const auto started = Clock::now();
-    CorridorIndex::Build(std::move(parts), cell, 2);
-    return SecondsSince(started);
+    CorridorIndex::Builder builder(box_lo, box_hi, cell, 8);
+    ParallelFor(8, 2, [&](size_t part) {
+      for (size_t i = part * points.size() / 8; i < (part + 1) * points.size() / 8; ++i) {
+        builder.Add(part, points[i]);
+      }
+      return absl::OkStatus();
+    }).IgnoreError();
+    builder.Finish(2);
   });
   const double resolution = absl::GetFlag(FLAGS_octree_resolution);
   std::shared_ptr<const octomap::OcTree> octree;

@@ -26,21 +26,16 @@ CorridorFilter::CorridorFilter(const FloorSurface& floor, const CorridorBounds& 
   fails_below_ = low - kRangeGuard;
 }
 
-void CorridorFilter::Select(const PointBlock& block, std::vector<Eigen::Vector3d>& selected) const {
-  for (size_t i = 0; i < block.size(); ++i) {
-    const Eigen::Vector3d p(block.x[i], block.y[i], block.z[i]);
-    if (p.x() < bounds_.min.x() || p.x() > bounds_.max.x() || p.y() < bounds_.min.y() ||
-        p.y() > bounds_.max.y() || p.z() > bounds_.max_z) {
-      continue;
-    }
-    if (EnvironmentFilter(p, passes_above_, floor_margin_)) {
-      selected.push_back(p);
-      continue;
-    }
-    if (!EnvironmentFilter(p, fails_below_, floor_margin_)) continue;
-    const double floor_height = floor_.HeightAt(p.x(), p.y()).value_or(bounds_.fallback_floor);
-    if (EnvironmentFilter(p, floor_height, floor_margin_)) selected.push_back(p);
-  }
+bool CorridorFilter::AboveFloor(const Eigen::Vector3d& p) const {
+  const double floor_height = floor_.HeightAt(p.x(), p.y()).value_or(bounds_.fallback_floor);
+  return EnvironmentFilter(p, floor_height, floor_margin_);
+}
+
+void CorridorFilter::Box(Eigen::Vector3d* lo, Eigen::Vector3d* hi) const {
+  // A kept point passed EnvironmentFilter above the lowest f_g there can be.
+  *lo = Eigen::Vector3d(bounds_.min.x(), bounds_.min.y(), fails_below_ + floor_margin_);
+  *hi = Eigen::Vector3d(bounds_.max.x(), bounds_.max.y(),
+                        std::max(bounds_.max_z, fails_below_ + floor_margin_));
 }
 
 }  // namespace scanforge

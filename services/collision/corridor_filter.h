@@ -19,10 +19,29 @@ class CorridorFilter {
  public:
   CorridorFilter(const FloorSurface& floor, const CorridorBounds& bounds, double floor_margin);
 
-  // Appends the points of `block` the corridor keeps.
-  void Select(const PointBlock& block, std::vector<Eigen::Vector3d>& selected) const;
+  // Calls keep(p) for each point p of `block` the corridor keeps, in order.
+  template <typename Keep>
+  void Select(const PointBlock& block, Keep&& keep) const {
+    for (size_t i = 0; i < block.size(); ++i) {
+      const Eigen::Vector3d p(block.x[i], block.y[i], block.z[i]);
+      if (p.x() < bounds_.min.x() || p.x() > bounds_.max.x() || p.y() < bounds_.min.y() ||
+          p.y() > bounds_.max.y() || p.z() > bounds_.max_z) {
+        continue;
+      }
+      if (EnvironmentFilter(p, passes_above_, floor_margin_) ||
+          (EnvironmentFilter(p, fails_below_, floor_margin_) && AboveFloor(p))) {
+        keep(p);
+      }
+    }
+  }
+
+  // A box that holds every point Select keeps, known before any is read (an index's grid).
+  void Box(Eigen::Vector3d* lo, Eigen::Vector3d* hi) const;
 
  private:
+  // EnvironmentFilter on f_g at p.
+  bool AboveFloor(const Eigen::Vector3d& p) const;
+
   const FloorSurface& floor_;
   const CorridorBounds bounds_;
   const double floor_margin_;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "Eigen/Core"
@@ -16,14 +17,12 @@ namespace scanforge {
 // by a counting sort in O(points + cells).
 class CorridorIndex {
  public:
-  // Cells are `cell` metres; coarser when the corridor's box would need more than `max_cells`.
-  static CorridorIndex Build(std::vector<Eigen::Vector3d> points, double cell,
+  class Builder;
+
+  // Cells are `cell` metres over the points' bounding box; coarser when the box would need more
+  // than `max_cells`.
+  static CorridorIndex Build(const std::vector<Eigen::Vector3d>& points, double cell,
                              int64_t max_cells = int64_t{1} << 24);
-  // The same from points held in parts (a corridor's tiles: no merged copy is made; each part
-  // is freed once read), on up to `threads` threads. The result is the parts' points in order,
-  // whatever the threads.
-  static CorridorIndex Build(std::vector<std::vector<Eigen::Vector3d>> parts, double cell,
-                             int threads, int64_t max_cells = int64_t{1} << 24);
 
   size_t size() const { return points_.size(); }
   const std::vector<Eigen::Vector3d>& points() const { return points_; }
@@ -101,12 +100,79 @@ class CorridorIndex {
     return true;
   }
 
+  // The grid over [lo, hi] (none when empty), its cells `cell` or coarser to stay within
+  // `max_cells`; no points yet.
+  static CorridorIndex Grid(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double cell,
+                            int64_t max_cells);
+  // The cell (x fastest, then y, then z) that holds p, which must lie in the grid's box.
+  uint32_t CellOf(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d c = ((p - origin_) * inverse_cell_).array().floor().max(0.0);
+    const int x = std::min(static_cast<int>(c.x()), nx_ - 1);
+    const int y = std::min(static_cast<int>(c.y()), ny_ - 1);
+    const int z = std::min(static_cast<int>(c.z()), nz_ - 1);
+    return static_cast<uint32_t>((static_cast<size_t>(z) * ny_ + y) * nx_ + x);
+  }
+
   std::vector<Eigen::Vector3d> points_;
   std::vector<uint32_t> start_;  // cells() + 1 offsets into points_
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
   double cell_ = 0.1;
   double inverse_cell_ = 10;
   int nx_ = 0, ny_ = 0, nz_ = 0;
+};
+
+// Fills a CorridorIndex on a grid fixed before the points come (a corridor's box), from points
+// added in parts (a corridor's tiles, read on threads of their own) as they are decoded. Each
+// point goes straight to its bucket (a range of cells, few enough that their output streams stay
+// in cache) and from there to its cell: two moves in all, no pass for the points' bounds nor a
+// merged copy of them. The result is the parts' points in order, whatever the threads.
+class CorridorIndex::Builder {
+ public:
+  // Every point added must lie in [lo, hi].
+  Builder(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double cell, size_t parts,
+          int64_t max_cells = int64_t{1} << 24);
+  ~Builder();
+  Builder(const Builder&) = delete;
+  Builder& operator=(const Builder&) = delete;
+
+  // Adds p to part `part`; calls for different parts may run at once, for one part not.
+  void Add(size_t part, const Eigen::Vector3d& p) {
+    Part& into = parts_[part];
+    const uint32_t cell = index_.CellOf(p);
+    Fill& fill = into.fills[cell >> shift_];
+    if (fill.left == 0) NewChunk(into, cell >> shift_);
+    const size_t at = kChunkPoints - fill.left--;
+    fill.chunk->points[at] = p;
+    fill.chunk->cells[at] = cell;
+  }
+
+  // The index, built on up to `threads` threads; the builder is spent.
+  CorridorIndex Finish(int threads);
+
+ private:
+  static constexpr size_t kChunkPoints = 512;
+  // Points with their cells: a cell is found once a point (a floor each axis).
+  struct Chunk {
+    Eigen::Vector3d points[kChunkPoints];
+    uint32_t cells[kChunkPoints];
+  };
+  struct Fill {
+    Chunk* chunk = nullptr;
+    size_t left = 0;
+  };
+  // One part's points, bucket by bucket, each bucket a list of chunks (all full but its last).
+  struct Part {
+    std::vector<Fill> fills;
+    std::vector<std::vector<Chunk*>> chunks;
+    std::vector<std::unique_ptr<Chunk[]>> slabs;
+    size_t slab_left = 0;
+  };
+  void NewChunk(Part& part, uint32_t bucket);
+
+  CorridorIndex index_;
+  int shift_ = 0;
+  size_t buckets_ = 0;
+  std::vector<Part> parts_;
 };
 
 }  // namespace scanforge

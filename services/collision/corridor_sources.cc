@@ -53,20 +53,22 @@ absl::StatusOr<std::shared_ptr<const CorridorIndex>> SurveyCorridors::Corridor(
   const std::vector<TileCoord> tiles =
       survey_->TilesIn(bounds.min.x(), bounds.min.y(), bounds.max.x(), bounds.max.y());
   const CorridorFilter filter(*floor_, bounds, options_.floor_margin);
-  std::vector<std::vector<Eigen::Vector3d>> per_tile(tiles.size());
+  Eigen::Vector3d lo, hi;
+  filter.Box(&lo, &hi);
+  // The grid is the corridor's, not its points': the index fills as the tiles are read.
+  CorridorIndex::Builder builder(lo, hi, options_.index_cell, tiles.size());
   absl::Status read = ParallelFor(tiles.size(), options_.threads, [&](size_t t) {
     // The environment is positions alone: the attributes' frames are not decompressed.
     return survey_->ReadTile(
         tiles[t],
         [&](uint32_t, const PointBlock& block) {
-          filter.Select(block, per_tile[t]);
+          filter.Select(block, [&](const Eigen::Vector3d& p) { builder.Add(t, p); });
           return absl::OkStatus();
         },
         TileColumns::kCoordinates);
   });
   if (!read.ok()) return read;
-  auto index = std::make_shared<const CorridorIndex>(
-      CorridorIndex::Build(std::move(per_tile), options_.index_cell, options_.threads));
+  auto index = std::make_shared<const CorridorIndex>(builder.Finish(options_.threads));
   cache_->Insert(key, index);
   return index;
 }
@@ -74,9 +76,9 @@ absl::StatusOr<std::shared_ptr<const CorridorIndex>> SurveyCorridors::Corridor(
 absl::StatusOr<std::shared_ptr<const CorridorIndex>> PointCloudCorridors::Corridor(
     const CorridorBounds& bounds) {
   std::vector<Eigen::Vector3d> points;
-  CorridorFilter(*floor_, bounds, options_.floor_margin).Select(*points_, points);
-  return std::make_shared<const CorridorIndex>(
-      CorridorIndex::Build(std::move(points), options_.index_cell));
+  CorridorFilter(*floor_, bounds, options_.floor_margin)
+      .Select(*points_, [&](const Eigen::Vector3d& p) { points.push_back(p); });
+  return std::make_shared<const CorridorIndex>(CorridorIndex::Build(points, options_.index_cell));
 }
 
 }  // namespace scanforge

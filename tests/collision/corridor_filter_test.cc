@@ -33,7 +33,9 @@ TEST(CorridorFilterTest, SameAsTheFilterOnEveryPointsHeight) {
     block.z.push_back(i % 5 == 0 ? -1 + 3 * unit(random) : -0.02 + 0.08 * unit(random));
   }
   std::vector<Eigen::Vector3d> selected;
-  CorridorFilter(floor, bounds, margin).Select(block, selected);
+  CorridorFilter(floor, bounds, margin).Select(block, [&](const Eigen::Vector3d& p) {
+    selected.push_back(p);
+  });
   std::vector<Eigen::Vector3d> expected;
   for (size_t i = 0; i < block.size(); ++i) {
     const Eigen::Vector3d p(block.x[i], block.y[i], block.z[i]);
@@ -47,6 +49,13 @@ TEST(CorridorFilterTest, SameAsTheFilterOnEveryPointsHeight) {
   ASSERT_EQ(selected.size(), expected.size());
   for (size_t i = 0; i < selected.size(); ++i) EXPECT_EQ(selected[i], expected[i]);
   EXPECT_GT(expected.size(), 1000u);
+  // The box an index's grid is laid over before the points come holds every one of them.
+  Eigen::Vector3d lo, hi;
+  CorridorFilter(floor, bounds, margin).Box(&lo, &hi);
+  for (const Eigen::Vector3d& p : selected) {
+    ASSERT_TRUE((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all())
+        << p.transpose();
+  }
 }
 
 }  // namespace

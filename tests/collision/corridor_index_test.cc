@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <random>
 
+#include "common/util/parallel_for.h"
 #include "gtest/gtest.h"
 #include "services/collision/convex_cells.h"
 
@@ -13,6 +14,32 @@ namespace {
 
 bool Less(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+}
+
+// Every point of `points` once in `index`, each in the cell its coordinates name.
+void ExpectEveryPointOnceInItsCell(const CorridorIndex& index,
+                                   std::vector<Eigen::Vector3d> points) {
+  ASSERT_EQ(index.size(), points.size());
+  const double guard = ConvexCells::kCellGuard;
+  for (int z = 0; z < index.nz(); ++z) {
+    for (int y = 0; y < index.ny(); ++y) {
+      for (int x = 0; x < index.nx(); ++x) {
+        const CorridorIndex::Run run = index.RowRun(y, z, x, x);
+        const Eigen::Vector3d lo =
+            index.origin() + index.cell() * Eigen::Vector3d(x, y, z).array().matrix();
+        for (uint32_t i = run.begin; i < run.end; ++i) {
+          const Eigen::Vector3d& p = index.points()[i];
+          ASSERT_TRUE(((p - lo).array() >= -guard).all() &&
+                      ((p - lo).array() <= index.cell() + guard).all())
+              << p.transpose() << " not in cell " << x << " " << y << " " << z;
+        }
+      }
+    }
+  }
+  std::vector<Eigen::Vector3d> sorted = index.points();
+  std::sort(sorted.begin(), sorted.end(), Less);
+  std::sort(points.begin(), points.end(), Less);
+  EXPECT_EQ(sorted, points);
 }
 
 TEST(CorridorIndexTest, EveryPointOnceInItsCell) {
@@ -28,32 +55,27 @@ TEST(CorridorIndexTest, EveryPointOnceInItsCell) {
     // coarsens the cells.
     const int64_t max_cells = trial == 5 ? 5000 : int64_t{1} << 24;
     const CorridorIndex index = CorridorIndex::Build(points, cell, max_cells);
-    ASSERT_EQ(index.size(), points.size());
     EXPECT_LE(index.cells(), max_cells);
-    const double guard = ConvexCells::kCellGuard;
-    for (int z = 0; z < index.nz(); ++z) {
-      for (int y = 0; y < index.ny(); ++y) {
-        for (int x = 0; x < index.nx(); ++x) {
-          const CorridorIndex::Run run = index.RowRun(y, z, x, x);
-          const Eigen::Vector3d lo =
-              index.origin() + index.cell() * Eigen::Vector3d(x, y, z).array().matrix();
-          for (uint32_t i = run.begin; i < run.end; ++i) {
-            const Eigen::Vector3d& p = index.points()[i];
-            ASSERT_TRUE(((p - lo).array() >= -guard).all() &&
-                        ((p - lo).array() <= index.cell() + guard).all())
-                << p.transpose() << " not in cell " << x << " " << y << " " << z;
-          }
-        }
-      }
-    }
-    std::vector<Eigen::Vector3d> sorted = index.points();
-    std::sort(sorted.begin(), sorted.end(), Less);
-    std::sort(points.begin(), points.end(), Less);
-    EXPECT_EQ(sorted, points);
+    ExpectEveryPointOnceInItsCell(index, points);
   }
 }
 
-// Built from parts on two threads: the same index as from the parts' points in one vector.
+// As a corridor's index: the grid laid over a box wider than the points, before they come.
+TEST(CorridorIndexTest, AGridWiderThanThePoints) {
+  std::mt19937 random(37);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 30000; ++i) {
+    points.emplace_back(2 + 3 * unit(random), 1 + 2 * unit(random), 0.5 + unit(random));
+  }
+  CorridorIndex::Builder builder({0, 0, 0.25}, {6, 4, 2}, 0.06, 1);
+  for (const Eigen::Vector3d& p : points) builder.Add(0, p);
+  const CorridorIndex index = builder.Finish(1);
+  EXPECT_EQ(index.origin(), Eigen::Vector3d(0, 0, 0.25));
+  ExpectEveryPointOnceInItsCell(index, points);
+}
+
+// Filled from parts on two threads: the same index as from the parts' points in one vector.
 TEST(CorridorIndexTest, PartsOnThreadsGiveTheSameIndex) {
   std::mt19937 random(31);
   std::uniform_real_distribution<double> unit(0, 1);
@@ -67,7 +89,18 @@ TEST(CorridorIndexTest, PartsOnThreadsGiveTheSameIndex) {
     }
   }
   const CorridorIndex one = CorridorIndex::Build(all, 0.07);
-  const CorridorIndex split = CorridorIndex::Build(std::move(parts), 0.07, 2);
+  // On the grid Build lays over the points' bounds.
+  Eigen::Vector3d lo = all[0], hi = all[0];
+  for (const Eigen::Vector3d& p : all) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  CorridorIndex::Builder builder(lo, hi, 0.07, parts.size());
+  ASSERT_TRUE(ParallelFor(parts.size(), 2, [&](size_t p) {
+                for (const Eigen::Vector3d& q : parts[p]) builder.Add(p, q);
+                return absl::OkStatus();
+              }).ok());
+  const CorridorIndex split = builder.Finish(2);
   ASSERT_EQ(split.cells(), one.cells());
   EXPECT_EQ(split.origin(), one.origin());
   EXPECT_EQ(split.points(), one.points());
