@@ -126,7 +126,21 @@ CorridorIndex CorridorIndex::Builder::Finish(int threads) {
   }).IgnoreError();
   index.start_[cells] = static_cast<uint32_t>(count);
   parts_.clear();
+  index.CountBlocks();
   return index;
+}
+
+void CorridorIndex::CountBlocks() {
+  const int blocks_y = (ny_ + kBlockRows - 1) >> kBlockShift;
+  const int blocks_z = (nz_ + kBlockRows - 1) >> kBlockShift;
+  block_start_.assign(static_cast<size_t>(blocks_y) * blocks_z * (nx_ + 1), 0);
+  for (int z = 0; z < nz_; ++z) {
+    for (int y = 0; y < ny_; ++y) {
+      uint32_t* block = &block_start_[BlockRow(y, z)];
+      const uint32_t* row = &start_[(static_cast<size_t>(z) * ny_ + y) * nx_];
+      for (int x = 0; x < nx_; ++x) block[x + 1] += row[x + 1] - row[0];
+    }
+  }
 }
 
 }  // namespace scanforge

@@ -29,7 +29,8 @@ class CorridorIndex {
   double cell() const { return cell_; }
   int64_t cells() const { return static_cast<int64_t>(nx_) * ny_ * nz_; }
   size_t MemoryBytes() const {
-    return points_.capacity() * sizeof(Eigen::Vector3d) + start_.capacity() * sizeof(uint32_t);
+    return points_.capacity() * sizeof(Eigen::Vector3d) +
+           (start_.capacity() + block_start_.capacity()) * sizeof(uint32_t);
   }
 
   // The grid, for tests that decide whole cells (convex_cells.h): cell (x, y, z) spans
@@ -74,20 +75,38 @@ class CorridorIndex {
     return {start_[row + x0], start_[row + x1 + 1]};
   }
 
+  // Calls visit(y, z) for each row of `cells` that holds a point in cells lo.x..hi.x, z then y
+  // ascending; stops when visit returns false. Rows are skipped a block at a time where the
+  // block's rows hold none there: two loads for kBlockRows² rows, where each row takes two.
+  template <typename Visit>
+  void ForEachOccupiedRow(const CellBox& cells, Visit&& visit) const {
+    const int x0 = cells.lo.x(), x1 = cells.hi.x();
+    for (int z = cells.lo.z(); z <= cells.hi.z(); ++z) {
+      for (int y = cells.lo.y(); y <= cells.hi.y(); ++y) {
+        const uint32_t* block = &block_start_[BlockRow(y, z)];
+        if (block[x0] == block[x1 + 1]) {
+          y |= kBlockRows - 1;  // the last row of the block; the loop steps past it
+          continue;
+        }
+        if (RowRun(y, z, x0, x1).empty()) continue;
+        if (!visit(y, z)) return;
+      }
+    }
+  }
+
   // Calls visit(p) for every point in the axis-aligned box [lo, hi], and possibly for others in
   // the cells it touches; stops early when visit returns false.
   template <typename Visit>
   void ForEachInBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Visit&& visit) const {
     CellBox cells;
     if (!CellsOf(lo, hi, &cells)) return;
-    for (int z = cells.lo.z(); z <= cells.hi.z(); ++z) {
-      for (int y = cells.lo.y(); y <= cells.hi.y(); ++y) {
-        const Run run = RowRun(y, z, cells.lo.x(), cells.hi.x());
-        for (uint32_t i = run.begin; i < run.end; ++i) {
-          if (!visit(points_[i])) return;
-        }
+    ForEachOccupiedRow(cells, [&](int y, int z) {
+      const Run run = RowRun(y, z, cells.lo.x(), cells.hi.x());
+      for (uint32_t i = run.begin; i < run.end; ++i) {
+        if (!visit(points_[i])) return false;
       }
-    }
+      return true;
+    });
   }
 
  private:
@@ -113,8 +132,21 @@ class CorridorIndex {
     return static_cast<uint32_t>((static_cast<size_t>(z) * ny_ + y) * nx_ + x);
   }
 
+  // Rows (y, z) are grouped in blocks of kBlockRows × kBlockRows.
+  static constexpr int kBlockRows = 4;
+  static constexpr int kBlockShift = 2;
+  // Where the counts along x of the block that holds row (y, z) begin in block_start_.
+  size_t BlockRow(int y, int z) const {
+    const int blocks_y = (ny_ + kBlockRows - 1) >> kBlockShift;
+    return (static_cast<size_t>(z >> kBlockShift) * blocks_y + (y >> kBlockShift)) * (nx_ + 1);
+  }
+  // block_start_ from start_.
+  void CountBlocks();
+
   std::vector<Eigen::Vector3d> points_;
   std::vector<uint32_t> start_;  // cells() + 1 offsets into points_
+  // Per block of rows, nx + 1 counts: the block's points in cells x' < x of its rows.
+  std::vector<uint32_t> block_start_;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
   double cell_ = 0.1;
   double inverse_cell_ = 10;

@@ -52,17 +52,16 @@ const Eigen::Vector3d* FirstInInsideCell(const CorridorIndex& index, const Conve
   WorldAabb(pose, box, 0, &lo, &hi);
   CorridorIndex::CellBox cells;
   if (!index.CellsWithin(lo, hi, &cells)) return nullptr;
-  for (int z = cells.lo.z(); z <= cells.hi.z(); ++z) {
-    for (int y = cells.lo.y(); y <= cells.hi.y(); ++y) {
-      // An empty row costs two loads, not the planes.
-      if (index.RowRun(y, z, cells.lo.x(), cells.hi.x()).empty()) continue;
-      const ConvexCells::Cells inside = region.Inside(y, z, cells.lo.x(), cells.hi.x());
-      if (inside.empty()) continue;
-      const CorridorIndex::Run run = index.RowRun(y, z, inside.first, inside.last);
-      if (!run.empty()) return &index.points()[run.begin];
-    }
-  }
-  return nullptr;
+  const Eigen::Vector3d* found = nullptr;
+  // Empty rows cost no planes.
+  index.ForEachOccupiedRow(cells, [&](int y, int z) {
+    const ConvexCells::Cells inside = region.Inside(y, z, cells.lo.x(), cells.hi.x());
+    if (inside.empty()) return true;
+    const CorridorIndex::Run run = index.RowRun(y, z, inside.first, inside.last);
+    if (!run.empty()) found = &index.points()[run.begin];
+    return found == nullptr;
+  });
+  return found;
 }
 
 // A world point in the vehicle frame: the one transform every exact test starts from.
@@ -122,23 +121,21 @@ template <typename Visit>
 void PoseChecker::ForEachNear(const CorridorIndex::CellBox& cells, const ConvexCells& region,
                               const double* slack, Visit&& visit) const {
   const std::vector<Eigen::Vector3d>& points = index_.points();
-  for (int z = cells.lo.z(); z <= cells.hi.z(); ++z) {
-    for (int y = cells.lo.y(); y <= cells.hi.y(); ++y) {
-      if (index_.RowRun(y, z, cells.lo.x(), cells.hi.x()).empty()) continue;
-      const ConvexCells::Near near =
-          region.Touching(y, z, cells.lo.x(), cells.hi.x(), *slack + kBoundaryTolerance);
-      if (near.cells.empty()) continue;
-      const CorridorIndex::Run run = index_.RowRun(y, z, near.cells.first, near.cells.last);
-      for (uint32_t i = run.begin; i < run.end; ++i) {
-        // Six comparisons put by most of the points of a wall beside a face.
-        if ((points[i].array() < near.lo.array()).any() ||
-            (points[i].array() > near.hi.array()).any()) {
-          continue;
-        }
-        if (!visit(points[i])) return;
+  index_.ForEachOccupiedRow(cells, [&](int y, int z) {
+    const ConvexCells::Near near =
+        region.Touching(y, z, cells.lo.x(), cells.hi.x(), *slack + kBoundaryTolerance);
+    if (near.cells.empty()) return true;
+    const CorridorIndex::Run run = index_.RowRun(y, z, near.cells.first, near.cells.last);
+    for (uint32_t i = run.begin; i < run.end; ++i) {
+      // Six comparisons put by most of the points of a wall beside a face.
+      if ((points[i].array() < near.lo.array()).any() ||
+          (points[i].array() > near.hi.array()).any()) {
+        continue;
       }
+      if (!visit(points[i])) return false;
     }
-  }
+    return true;
+  });
 }
 
 const Eigen::Vector3d* PoseChecker::FirstInBox(const VehiclePose& pose,

@@ -60,6 +60,42 @@ TEST(CorridorIndexTest, EveryPointOnceInItsCell) {
   }
 }
 
+// The rows a box's walk visits: exactly those of its cells with a point in its x range, in order,
+// whichever blocks of rows it skips.
+TEST(CorridorIndexTest, OccupiedRowsAreEveryRowWithAPoint) {
+  std::mt19937 random(41);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<Eigen::Vector3d> points;
+  // Clustered, so that many blocks of rows are empty and some rows in occupied blocks are too.
+  for (int cluster = 0; cluster < 12; ++cluster) {
+    const Eigen::Vector3d at(6 * unit(random), 4 * unit(random), 2 * unit(random));
+    for (int i = 0; i < 300; ++i) {
+      points.push_back(at + 0.15 * Eigen::Vector3d(unit(random), unit(random), unit(random)));
+    }
+  }
+  const CorridorIndex index = CorridorIndex::Build(points, 0.05);
+  for (int trial = 0; trial < 200; ++trial) {
+    CorridorIndex::CellBox cells;
+    for (int axis = 0; axis < 3; ++axis) {
+      const int n = axis == 0 ? index.nx() : axis == 1 ? index.ny() : index.nz();
+      const int a = static_cast<int>(random() % n), b = static_cast<int>(random() % n);
+      cells.lo[axis] = std::min(a, b);
+      cells.hi[axis] = std::max(a, b);
+    }
+    std::vector<std::pair<int, int>> expected, visited;
+    for (int z = cells.lo.z(); z <= cells.hi.z(); ++z) {
+      for (int y = cells.lo.y(); y <= cells.hi.y(); ++y) {
+        if (!index.RowRun(y, z, cells.lo.x(), cells.hi.x()).empty()) expected.emplace_back(y, z);
+      }
+    }
+    index.ForEachOccupiedRow(cells, [&](int y, int z) {
+      visited.emplace_back(y, z);
+      return true;
+    });
+    ASSERT_EQ(visited, expected) << "trial " << trial;
+  }
+}
+
 // As a corridor's index: the grid laid over a box wider than the points, before they come.
 TEST(CorridorIndexTest, AGridWiderThanThePoints) {
   std::mt19937 random(37);
