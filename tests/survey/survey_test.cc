@@ -72,20 +72,33 @@ class SurveyTest : public ::testing::Test {
   std::unique_ptr<LocalStore> store_;
 };
 
-TEST(TileBlockTest, RoundTripsWithinAMicrometre) {
+// A block of `n` points with every column, offsets from the origin exact in float32.
+PointBlock FullBlock(int n) {
   PointBlock block;
   block.Reset(kFieldIntensity | kFieldColor | kFieldRowColumn | kFieldClassification);
-  for (int i = 0; i < 5000; ++i) {
-    block.x.push_back(120.0 + i * 0.0019);
-    block.y.push_back(-40.0 + i * 0.0007);
-    block.z.push_back(2.5 - i * 0.0001);
-    block.intensity.push_back(static_cast<float>(i % 1000) / 999.f);
+  for (int i = 0; i < n; ++i) {
+    block.x.push_back(120.0 + i * 0.0625);
+    block.y.push_back(-40.0 + (i % 77) * 0.125);
+    block.z.push_back(2.5 - (i % 13) * 0.25);
+    block.intensity.push_back(static_cast<float>(i % 2));  // exact in 16 bits
     block.red.push_back(i % 256);
     block.green.push_back((i * 3) % 256);
     block.blue.push_back((i * 7) % 256);
     block.row.push_back(i);
     block.column.push_back(-i);
     block.classification.push_back(i % 3);
+  }
+  return block;
+}
+
+TEST(TileBlockTest, RoundTripsWithinAMicrometre) {
+  PointBlock block = FullBlock(5000);
+  // Coordinates and intensities that float32 offsets and 16 bits do not hold exactly.
+  for (int i = 0; i < 5000; ++i) {
+    block.x[i] = 120.0 + i * 0.0019;
+    block.y[i] = -40.0 + i * 0.0007;
+    block.z[i] = 2.5 - i * 0.0001;
+    block.intensity[i] = static_cast<float>(i % 1000) / 999.f;
   }
   const Eigen::Vector3d origin(120, -40, 0);
   const std::string bytes = EncodeTileBlock(block, origin);
@@ -107,25 +120,6 @@ TEST(TileBlockTest, RoundTripsWithinAMicrometre) {
   EXPECT_EQ(DecodeTileBlock("nope", origin, "t1").status().code(), absl::StatusCode::kDataLoss);
   std::string truncated = bytes.substr(0, bytes.size() / 2);
   EXPECT_EQ(DecodeTileBlock(truncated, origin, "t2").status().code(), absl::StatusCode::kDataLoss);
-}
-
-// A block of `n` points with every column, offsets from the origin exact in float32.
-PointBlock FullBlock(int n) {
-  PointBlock block;
-  block.Reset(kFieldIntensity | kFieldColor | kFieldRowColumn | kFieldClassification);
-  for (int i = 0; i < n; ++i) {
-    block.x.push_back(120.0 + i * 0.0625);
-    block.y.push_back(-40.0 + (i % 77) * 0.125);
-    block.z.push_back(2.5 - (i % 13) * 0.25);
-    block.intensity.push_back(static_cast<float>(i % 2));  // exact in 16 bits
-    block.red.push_back(i % 256);
-    block.green.push_back((i * 3) % 256);
-    block.blue.push_back((i * 7) % 256);
-    block.row.push_back(i);
-    block.column.push_back(-i);
-    block.classification.push_back(i % 3);
-  }
-  return block;
 }
 
 // A block as version 1 wrote it (one frame, no checksum), for the tiles stored before version 2.
@@ -158,28 +152,37 @@ std::string EncodeVersion1(const PointBlock& block, const Eigen::Vector3d& origi
   return out;
 }
 
-TEST(TileBlockTest, CoordinatesAloneAreTheSameCoordinates) {
-  const PointBlock block = FullBlock(3000);
-  const Eigen::Vector3d origin(120, -40, 0);
-  const std::string bytes = EncodeTileBlock(block, origin);
-  EXPECT_TRUE(TileBlockSelfChecked(bytes));
-  absl::StatusOr<PointBlock> all = DecodeTileBlock(bytes, origin, "all");
-  absl::StatusOr<PointBlock> xyz = DecodeTileBlock(bytes, origin, "xyz", TileColumns::kCoordinates);
-  ASSERT_TRUE(all.ok()) << all.status();
-  ASSERT_TRUE(xyz.ok()) << xyz.status();
-  EXPECT_EQ(xyz->fields, 0u);
-  EXPECT_TRUE(xyz->ColumnsConsistent());
-  EXPECT_TRUE(xyz->red.empty());
-  EXPECT_EQ(xyz->x, all->x);
-  EXPECT_EQ(xyz->y, all->y);
-  EXPECT_EQ(xyz->z, all->z);
-  EXPECT_EQ(all->x, block.x);
-}
-
 bool SameBlock(const PointBlock& a, const PointBlock& b) {
   return a.fields == b.fields && a.x == b.x && a.y == b.y && a.z == b.z &&
          a.intensity == b.intensity && a.red == b.red && a.green == b.green && a.blue == b.blue &&
          a.row == b.row && a.column == b.column && a.classification == b.classification;
+}
+
+// `bytes` decode to `block` (exact in float32), and to its coordinates alone with fields 0.
+void ExpectDecodes(const std::string& bytes, const PointBlock& block) {
+  const Eigen::Vector3d origin(120, -40, 0);
+  absl::StatusOr<PointBlock> all = DecodeTileBlock(bytes, origin, "all");
+  absl::StatusOr<PointBlock> xyz = DecodeTileBlock(bytes, origin, "xyz", TileColumns::kCoordinates);
+  ASSERT_TRUE(all.ok()) << all.status();
+  ASSERT_TRUE(xyz.ok()) << xyz.status();
+  EXPECT_TRUE(SameBlock(*all, block));
+  PointBlock coordinates;
+  coordinates.x = block.x;
+  coordinates.y = block.y;
+  coordinates.z = block.z;
+  EXPECT_TRUE(SameBlock(*xyz, coordinates));
+  EXPECT_TRUE(xyz->ColumnsConsistent());
+}
+
+// Both versions: version 2 as written now, version 1 as the tiles stored before it.
+TEST(TileBlockTest, AllColumnsOrTheCoordinatesAloneInBothVersions) {
+  const PointBlock block = FullBlock(3000);
+  const std::string bytes = EncodeTileBlock(block, Eigen::Vector3d(120, -40, 0));
+  EXPECT_TRUE(TileBlockSelfChecked(bytes));
+  ExpectDecodes(bytes, block);
+  const std::string version1 = EncodeVersion1(block, Eigen::Vector3d(120, -40, 0));
+  EXPECT_FALSE(TileBlockSelfChecked(version1));
+  ExpectDecodes(version1, block);
 }
 
 TEST(TileBlockTest, AFlippedByteIsDataLossOrChangesNothing) {
@@ -221,26 +224,6 @@ TEST(TileBlockTest, AFlippedByteIsDataLossOrChangesNothing) {
   std::string refielded = EncodeTileBlock(uncoloured, origin);
   absl::little_endian::Store32(refielded.data() + 9, kFieldColor | kFieldRowColumn);
   EXPECT_EQ(DecodeTileBlock(refielded, origin, "t").status().code(), absl::StatusCode::kDataLoss);
-}
-
-TEST(TileBlockTest, ReadsVersion1) {
-  const PointBlock block = FullBlock(2000);
-  const Eigen::Vector3d origin(120, -40, 0);
-  const std::string bytes = EncodeVersion1(block, origin);
-  EXPECT_FALSE(TileBlockSelfChecked(bytes));
-  absl::StatusOr<PointBlock> all = DecodeTileBlock(bytes, origin, "v1");
-  ASSERT_TRUE(all.ok()) << all.status();
-  EXPECT_EQ(all->fields, block.fields);
-  EXPECT_EQ(all->x, block.x);
-  EXPECT_EQ(all->z, block.z);
-  EXPECT_EQ(all->intensity, block.intensity);
-  EXPECT_EQ(all->blue, block.blue);
-  EXPECT_EQ(all->column, block.column);
-  EXPECT_EQ(all->classification, block.classification);
-  absl::StatusOr<PointBlock> xyz = DecodeTileBlock(bytes, origin, "v1", TileColumns::kCoordinates);
-  ASSERT_TRUE(xyz.ok()) << xyz.status();
-  EXPECT_EQ(xyz->y, block.y);
-  EXPECT_EQ(xyz->fields, 0u);
 }
 
 TEST(TileKeyTest, OrdersTilesScansAndBlocks) {
