@@ -6,26 +6,37 @@
 # Each hall is simulated at STEP_MRAD (default 2.5) with a 7 m station grid, ingested offline,
 # its ground computed once; then the plan runs under /usr/bin/time, default and --unknown=empty.
 # 84x56 (95 stations, ~250 M points) needs ~9 GB of free disk.
+# WORK=DIR keeps each hall's ingested survey and ground under DIR/HALL and reuses them on the next
+# run, so two builds are compared on the same survey without simulating it again.
 set -euo pipefail
 
 cli="${1:-build}/tools/cli/scanforge"
 halls="${2:-28x14 56x42 84x56}"
 [[ -x "$cli" ]] || { echo "scale: no $cli; build it first" >&2; exit 1; }
-work="$(mktemp -d "${TMPDIR:-/tmp}/scanforge-floorplan-scale.XXXXXX")"
-trap '[[ -n "${KEEP:-}" ]] || rm -rf "$work"' EXIT
+if [[ -n "${WORK:-}" ]]; then
+  work="$WORK"
+  mkdir -p "$work"
+else
+  work="$(mktemp -d "${TMPDIR:-/tmp}/scanforge-floorplan-scale.XXXXXX")"
+  trap 'rm -rf "$work"' EXIT
+fi
 
 printf '%-8s %-10s %6s %12s %7s %8s %8s %8s %8s %9s %9s\n' hall unknown scans points r_v \
   rays_s trace_s refine_s total_s Mpoints/s peak_MiB
 for hall in $halls; do
   dir="$work/$hall"
-  mkdir -p "$dir"
-  "$cli" simulate --out="$dir/sim" --hall="$hall" --station_spacing=7 \
-    --step_mrad="${STEP_MRAD:-2.5}" --format=e57 >"$dir/simulate.log" 2>&1
-  "$cli" ingest "$dir/sim/points.e57" --data_dir="$dir/data" >"$dir/ingest.log" 2>&1
-  rm -rf "$dir/sim"
+  if [[ ! -f "$dir/ground.log" ]]; then
+    rm -rf "$dir"
+    mkdir -p "$dir"
+    "$cli" simulate --out="$dir/sim" --hall="$hall" --station_spacing=7 \
+      --step_mrad="${STEP_MRAD:-2.5}" --format=e57 >"$dir/simulate.log" 2>&1
+    "$cli" ingest "$dir/sim/points.e57" --data_dir="$dir/data" >"$dir/ingest.log" 2>&1
+    rm -rf "$dir/sim"
+    survey=$(tail -1 "$dir/ingest.log")
+    "$cli" ground --survey="$survey" --data_dir="$dir/data" --out="$dir/ground" --skip_las \
+      --skip_e57 >"$dir/ground.log" 2>&1
+  fi
   survey=$(tail -1 "$dir/ingest.log")
-  "$cli" ground --survey="$survey" --data_dir="$dir/data" --out="$dir/ground" --skip_las \
-    --skip_e57 >"$dir/ground.log" 2>&1
   for unknown in structural empty; do
     /usr/bin/time -v "$cli" floorplan --survey="$survey" --data_dir="$dir/data" \
       --ground="$dir/ground" --out="$dir/plan-$unknown" --unknown="$unknown" \
@@ -41,5 +52,5 @@ print(f"{hall:<8} {unknown:<10} {len(r['moving']):>6} {int(r['points']):>12} {r[
 PY
     rm -rf "$dir/plan-$unknown"
   done
-  rm -rf "$dir"
+  [[ -n "${WORK:-}" ]] || rm -rf "$dir"
 done
