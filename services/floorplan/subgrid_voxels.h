@@ -25,14 +25,23 @@ class SubgridVoxels {
   int rows() const { return rows_; }
   int levels() const { return levels_; }
   // A voxel's index inside the sub-grid; (li, lj) are the column's offsets from (col0, row0).
+  // Voxels lie in bricks of 8 × 8 × 8, one cache line of each plane: a ray runs mostly
+  // sideways, and in columns of voxels every step across one would load a line of its own.
   uint32_t Local(int li, int lj, int k) const {
-    return (static_cast<uint32_t>(lj) * cols_ + li) * static_cast<uint32_t>(levels_) + k;
+    const uint32_t brick =
+        (static_cast<uint32_t>(lj >> kBrickShift) * brick_cols_ + (li >> kBrickShift)) *
+            brick_levels_ +
+        (k >> kBrickShift);
+    return brick << (3 * kBrickShift) | static_cast<uint32_t>(lj & kBrickMask) << 6 |
+           static_cast<uint32_t>(li & kBrickMask) << 3 | static_cast<uint32_t>(k & kBrickMask);
   }
   // The inverse of Local.
   void Unpack(uint32_t local, int* li, int* lj, int* k) const {
-    *k = static_cast<int>(local % static_cast<uint32_t>(levels_));
-    *li = static_cast<int>(local / static_cast<uint32_t>(levels_) % static_cast<uint32_t>(cols_));
-    *lj = static_cast<int>(local / static_cast<uint32_t>(levels_) / static_cast<uint32_t>(cols_));
+    const uint32_t brick = local >> (3 * kBrickShift);
+    const uint32_t column = brick / brick_levels_;
+    *k = static_cast<int>((brick % brick_levels_) << kBrickShift | (local & kBrickMask));
+    *li = static_cast<int>((column % brick_cols_) << kBrickShift | (local >> 3 & kBrickMask));
+    *lj = static_cast<int>((column / brick_cols_) << kBrickShift | (local >> 6 & kBrickMask));
   }
   // Calls fn(neighbour) for `local` and each of its 26 neighbours inside the sub-grid; stops
   // when fn returns true, and says whether it did.
@@ -54,10 +63,10 @@ class SubgridVoxels {
            k < levels_;
   }
 
-  void SetFull(uint32_t local) { Set(full_, local); }
-  void ClearFull(uint32_t local) { full_[Word(local)] &= ~Bit(local); }  // single-threaded
-  bool full(uint32_t local) const { return Get(full_, local); }
-  bool traversed(uint32_t local) const { return Get(traversed_, local); }
+  void SetFull(uint32_t local) { Set(kFull, local); }
+  void ClearFull(uint32_t local) { bits_[Word(kFull, local)] &= ~Bit(local); }  // single-threaded
+  bool full(uint32_t local) const { return Get(kFull, local); }
+  bool traversed(uint32_t local) const { return Get(kTraversed, local); }
 
   // Marks every voxel of the segment from `origin` to `end` (metres from the frame's minimum
   // corner) that lies in this sub-grid as traversed, except the one `end` lies in (a full voxel
@@ -71,31 +80,37 @@ class SubgridVoxels {
              class SeenPlane* seen);
 
  private:
+  // The two bits of a voxel lie in neighbouring words, so a step of a ray loads one cache line.
+  static constexpr size_t kFull = 0, kTraversed = 1;
   static uint64_t Bit(uint32_t local) { return uint64_t{1} << (local & 63); }
-  static size_t Word(uint32_t local) { return local >> 6; }
-  static void Set(std::vector<uint64_t>& plane, uint32_t local) {
-    std::atomic_ref<uint64_t> word(plane[Word(local)]);
+  static size_t Word(size_t state, uint32_t local) { return 2 * (local >> 6) + state; }
+  void Set(size_t state, uint32_t local) {
+    std::atomic_ref<uint64_t> word(bits_[Word(state, local)]);
     if ((word.load(std::memory_order_relaxed) & Bit(local)) == 0) {
       word.fetch_or(Bit(local), std::memory_order_relaxed);
     }
   }
-  static bool Get(const std::vector<uint64_t>& plane, uint32_t local) {
-    return (std::atomic_ref<const uint64_t>(plane[Word(local)]).load(std::memory_order_relaxed) &
+  bool Get(size_t state, uint32_t local) const {
+    return (std::atomic_ref<const uint64_t>(bits_[Word(state, local)])
+                .load(std::memory_order_relaxed) &
             Bit(local)) != 0;
   }
+
+  static constexpr int kBrickShift = 3;  // Local's bricks: 8 voxels a side
+  static constexpr int kBrickMask = (1 << kBrickShift) - 1;
 
   friend class SeenPlane;
   double size_;
   int col0_, row0_, cols_, rows_, levels_;
-  std::vector<uint64_t> full_;
-  std::vector<uint64_t> traversed_;
+  uint32_t brick_cols_, brick_levels_;
+  std::vector<uint64_t> bits_;  // per 64 voxels: the full word, then the traversed one
 };
 
 // One thread's marks for a batch of rays (SubgridVoxels::Trace), cleared between batches in time
 // proportional to what the batch marked.
 class SeenPlane {
  public:
-  explicit SeenPlane(const SubgridVoxels& voxels) : bits_(voxels.traversed_.size(), 0) {}
+  explicit SeenPlane(const SubgridVoxels& voxels) : bits_(voxels.bits_.size() / 2, 0) {}
   // Marks `local`; whether it was marked already.
   bool TestAndSet(uint32_t local) {
     uint64_t& word = bits_[local >> 6];
@@ -158,7 +173,7 @@ inline void SubgridVoxels::Trace(const Eigen::Vector3f& origin, const Eigen::Vec
     const bool is_end = v[0] == end_voxel[0] && v[1] == end_voxel[1] && v[2] == end_voxel[2];
     if (!is_end) {
       const uint32_t local = Local(v[0], v[1], v[2]);
-      Set(traversed_, local);
+      Set(kTraversed, local);
       if (full(local) || seen == nullptr || !seen->TestAndSet(local)) {
         run = 0;
       } else if (++run >= saturated_run) {
