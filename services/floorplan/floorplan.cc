@@ -125,8 +125,12 @@ absl::Status CollectRays(const SurveyReader& survey, const VoxelFrame& frame, in
                   k = frame.IndexZ(block.z[p]);
         if (!frame.Contains(i, j, k)) continue;
         const Eigen::Vector3d point(block.x[p], block.y[p], block.z[p]);
-        out.emplace_back(frame.Key(i, j, k), (point - frame.min).cast<float>());
         if (ranges != nullptr) ranges->Add(scan, point);
+        // A scan's neighbouring returns mostly share a voxel: only the first of such a run can be
+        // the first of its voxel, so the sort below sees a fraction of the points.
+        const uint64_t key = frame.Key(i, j, k);
+        if (!out.empty() && out.back().first == key) continue;
+        out.emplace_back(key, (point - frame.min).cast<float>());
       }
       read += block.size();
       return absl::OkStatus();

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "services/floorplan/fast_atan2.h"
+
 namespace scanforge {
 
 RangeImages::RangeImages(std::vector<Eigen::Vector3d> origins, std::vector<double> steps,
@@ -16,14 +18,32 @@ RangeImages::RangeImages(std::vector<Eigen::Vector3d> origins, std::vector<doubl
       elevations_(static_cast<int>(std::ceil(std::numbers::pi / bin_rad)) + 1),
       ranges_(origins_.size() * static_cast<size_t>(azimuths_) * elevations_, kNone) {}
 
+namespace {
+
+// The bin of `angle` + `offset` (>= 0) by FastAtan2's `fast` angle; by libm's, exact(), within
+// rounding of a bin's edge, so every point falls in the bin it always fell in.
+template <typename Exact>
+int AngleBin(double fast, double offset, double bin, Exact exact) {
+  constexpr double kEdge = 1e-9;  // of a bin: FastAtan2 and the planar distance err far less
+  const double q = (fast + offset) / bin;
+  const double f = q - std::floor(q);
+  if (f > kEdge && f < 1 - kEdge) return static_cast<int>(q);
+  return static_cast<int>((exact() + offset) / bin);
+}
+
+}  // namespace
+
 void RangeImages::Direction(uint32_t scan, const Eigen::Vector3d& point, int* az, int* el,
                             double* range) const {
   const Eigen::Vector3d d = point - origins_[scan];
   *range = d.norm();
-  const double azimuth = std::atan2(d.y(), d.x()) + std::numbers::pi;
-  const double elevation = std::atan2(d.z(), std::hypot(d.x(), d.y())) + std::numbers::pi / 2;
-  *az = std::clamp(static_cast<int>(azimuth / bin_), 0, azimuths_ - 1);
-  *el = std::clamp(static_cast<int>(elevation / bin_), 0, elevations_ - 1);
+  const double planar = std::sqrt(d.x() * d.x() + d.y() * d.y());
+  const int azimuth = AngleBin(FastAtan2(d.y(), d.x()), std::numbers::pi, bin_,
+                               [&] { return std::atan2(d.y(), d.x()); });
+  const int elevation = AngleBin(FastAtan2(d.z(), planar), std::numbers::pi / 2, bin_,
+                                 [&] { return std::atan2(d.z(), std::hypot(d.x(), d.y())); });
+  *az = std::clamp(azimuth, 0, azimuths_ - 1);
+  *el = std::clamp(elevation, 0, elevations_ - 1);
 }
 
 void RangeImages::Add(uint32_t scan, const Eigen::Vector3d& point) {
