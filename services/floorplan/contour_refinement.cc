@@ -36,16 +36,9 @@ std::vector<Polyline> TraceContours(const BinaryImage& image, const GridFrame& f
       if (!occupied(col - 1, row)) cracks[corner(col, row + 1)].push_back({corner(col, row), 3});
     }
   }
-  // Loops followed from their lowest corner: the refinement up-samples a contour from its first
-  // vertex, so a start that followed the hash map's order (a new one each process) would give
-  // other vertices on every run.
-  std::vector<int64_t> starts;
-  starts.reserve(cracks.size());
-  for (const auto& [start, outgoing] : cracks) starts.push_back(start);
-  std::sort(starts.begin(), starts.end());
   std::vector<Polyline> lines;
-  for (const int64_t start : starts) {
-    for (Crack& first : cracks.find(start)->second) {
+  for (auto& [start, outgoing] : cracks) {
+    for (Crack& first : outgoing) {
       if (first.used) continue;
       // Follow the loop; where two cracks leave a corner (occupied pixels touching diagonally)
       // turn left, which keeps such pixels in one region.
