@@ -165,14 +165,19 @@ inline void SubgridVoxels::Trace(const Eigen::Vector3f& origin, const Eigen::Vec
       next[a] = ((v[a] + (d[a] > 0)) - e[a]) / d[a];
     }
   }
-  const int end_voxel[3] = {static_cast<int>(std::floor(e[0])), static_cast<int>(std::floor(e[1])),
-                            static_cast<int>(std::floor(e[2]))};
+  // The DDA runs away from `end`, so only its first voxel can be the one `end` lies in.
+  bool skip = v[0] == static_cast<int>(std::floor(e[0])) &&
+              v[1] == static_cast<int>(std::floor(e[1])) &&
+              v[2] == static_cast<int>(std::floor(e[2]));
+  // In registers from here: the step's axis and position no longer wait on stores to an array.
+  int vx = v[0], vy = v[1], vz = v[2];
+  const int sx = step[0], sy = step[1], sz = step[2];
+  double nx = next[0], ny = next[1], nz = next[2];
+  const double dx = delta[0], dy = delta[1], dz = delta[2];
   int run = 0;  // voxels in a row that the batch's other rays had marked already
   while (true) {
-    const int axis = next[0] < next[1] ? (next[0] < next[2] ? 0 : 2) : (next[1] < next[2] ? 1 : 2);
-    const bool is_end = v[0] == end_voxel[0] && v[1] == end_voxel[1] && v[2] == end_voxel[2];
-    if (!is_end) {
-      const uint32_t local = Local(v[0], v[1], v[2]);
+    if (!skip) {
+      const uint32_t local = Local(vx, vy, vz);
       Set(kTraversed, local);
       if (full(local) || seen == nullptr || !seen->TestAndSet(local)) {
         run = 0;
@@ -182,10 +187,23 @@ inline void SubgridVoxels::Trace(const Eigen::Vector3f& origin, const Eigen::Vec
         return;
       }
     }
-    if (next[axis] >= t1) return;
-    v[axis] += step[axis];
-    next[axis] += delta[axis];
-    if (v[axis] < 0 || v[axis] >= static_cast<int>(box[axis])) return;
+    skip = false;
+    if (nx < ny && nx < nz) {
+      if (nx >= t1) return;
+      vx += sx;
+      nx += dx;
+      if (static_cast<unsigned>(vx) >= static_cast<unsigned>(cols_)) return;
+    } else if (!(nx < ny) && ny < nz) {
+      if (ny >= t1) return;
+      vy += sy;
+      ny += dy;
+      if (static_cast<unsigned>(vy) >= static_cast<unsigned>(rows_)) return;
+    } else {
+      if (nz >= t1) return;
+      vz += sz;
+      nz += dz;
+      if (static_cast<unsigned>(vz) >= static_cast<unsigned>(levels_)) return;
+    }
   }
 }
 
