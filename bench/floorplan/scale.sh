@@ -21,8 +21,8 @@ else
   trap 'rm -rf "$work"' EXIT
 fi
 
-printf '%-8s %-10s %6s %12s %7s %8s %8s %8s %8s %9s %9s\n' hall unknown scans points r_v \
-  rays_s trace_s refine_s total_s Mpoints/s peak_MiB
+printf '%-8s %-10s %6s %12s %7s %8s %8s %8s %8s %9s %8s %9s\n' hall unknown scans points r_v \
+  rays_s trace_s refine_s total_s Mpoints/s cpu_s peak_MiB
 for hall in $halls; do
   dir="$work/$hall"
   if [[ ! -f "$dir/ground.log" ]]; then
@@ -42,13 +42,17 @@ for hall in $halls; do
       --ground="$dir/ground" --out="$dir/plan-$unknown" --unknown="$unknown" \
       >"$dir/plan-$unknown.log" 2>"$dir/time-$unknown.log"
     peak_kib=$(sed -n 's/.*Maximum resident set size (kbytes): //p' "$dir/time-$unknown.log")
-    python3 - "$dir/plan-$unknown/floorplan_report.json" "$hall" "$unknown" "$peak_kib" <<'PY'
+    # User and system seconds: on a machine shared with other work they say more than the clock.
+    cpu_s=$(awk -F': ' '/(User|System) time/ { s += $2 } END { print s }' "$dir/time-$unknown.log")
+    python3 - "$dir/plan-$unknown/floorplan_report.json" "$hall" "$unknown" "$peak_kib" "$cpu_s" \
+      <<'PY'
 import json, sys
 r, hall, unknown, peak_kib = json.load(open(sys.argv[1])), sys.argv[2], sys.argv[3], int(sys.argv[4])
+cpu_s = float(sys.argv[5])
 phase = {p["name"]: p["seconds"] for p in r["phases"]}
 print(f"{hall:<8} {unknown:<10} {len(r['moving']):>6} {int(r['points']):>12} {r['voxel_size']:>7.3f} "
       f"{phase['rays']:>8.1f} {phase['ray_tracing']:>8.1f} {phase['refinement']:>8.1f} "
-      f"{r['seconds']:>8.1f} {r['points_per_second'] / 1e6:>9.2f} {peak_kib // 1024:>9}")
+      f"{r['seconds']:>8.1f} {r['points_per_second'] / 1e6:>9.2f} {cpu_s:>8.1f} {peak_kib // 1024:>9}")
 PY
     rm -rf "$dir/plan-$unknown"
   done
