@@ -25,7 +25,7 @@ class SubgridVoxels {
   int rows() const { return rows_; }
   int levels() const { return levels_; }
   // A voxel's index inside the sub-grid; (li, lj) are the column's offsets from (col0, row0).
-  // Voxels lie in bricks of 8 × 8 × 8, one cache line of each plane: a ray runs mostly
+  // Voxels lie in bricks of 8 × 8 × 8 (two cache lines with both bits): a ray runs mostly
   // sideways, and in columns of voxels every step across one would load a line of its own.
   uint32_t Local(int li, int lj, int k) const {
     const uint32_t brick =
