@@ -300,6 +300,22 @@ int Run() {
       "%.3f s on 2; octomap::OcTree (%.2f m) %.3f s: %.1fx, %.1fx\n",
       points.size(), cell, one_thread, two_threads, resolution, octree_seconds,
       octree_seconds / one_thread, octree_seconds / two_threads);
+  {
+    // The octree as a mapping user builds it: the survey's points in the same box, scan by scan
+    // from each origin (one run: it takes seconds). Compared per point, since the box holds the
+    // floor too, which the environment leaves out.
+    const auto start = std::chrono::steady_clock::now();
+    absl::StatusOr<uint64_t> rays = BuildOctreeFromRays(*reader, box_lo, box_hi, resolution);
+    if (!rays.ok()) return 1;
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double theirs = seconds / static_cast<double>(*rays) * 1e6;
+    const double ours = two_threads / static_cast<double>(points.size()) * 1e6;
+    std::printf(
+        "octomap::OcTree (%.2f m) by insertPointCloud from each scan's origin: %llu points of the "
+        "box in %.3f s (%.3f us a point; ours %.3f on 2 threads): %.1fx\n",
+        resolution, static_cast<unsigned long long>(*rays), seconds, theirs, ours, theirs / ours);
+  }
 
   std::vector<bool> our_hits(first->poses.size());
   for (size_t i = 0; i < first->poses.size(); ++i) our_hits[i] = AnyPartEvent(first->results[i]);

@@ -14,6 +14,33 @@ std::shared_ptr<const octomap::OcTree> BuildOctree(const std::vector<Eigen::Vect
   return tree;
 }
 
+absl::StatusOr<uint64_t> BuildOctreeFromRays(const SurveyReader& survey, const Eigen::Vector3d& lo,
+                                             const Eigen::Vector3d& hi, double resolution) {
+  octomap::OcTree tree(resolution);
+  uint64_t inserted = 0;
+  for (uint32_t i = 0; i < survey.record().scan_count(); ++i) {
+    absl::StatusOr<v1::ScanRecord> scan = survey.Scan(i);
+    if (!scan.ok()) return scan.status();
+    const octomap::point3d origin(static_cast<float>(scan->origin().x()),
+                                  static_cast<float>(scan->origin().y()),
+                                  static_cast<float>(scan->origin().z()));
+    octomap::Pointcloud cloud;
+    absl::Status read = survey.ReadScan(i, [&](const PointBlock& block) {
+      for (size_t k = 0; k < block.size(); ++k) {
+        const Eigen::Vector3d p(block.x[k], block.y[k], block.z[k]);
+        if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) continue;
+        cloud.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                        static_cast<float>(p.z()));
+      }
+      return absl::OkStatus();
+    });
+    if (!read.ok()) return read;
+    inserted += cloud.size();
+    tree.insertPointCloud(cloud, origin);
+  }
+  return inserted;
+}
+
 FclVehicle::FclVehicle(const Vehicle& vehicle, std::shared_ptr<const octomap::OcTree> tree) {
   for (const VehiclePart& part : vehicle.parts) {
     const Eigen::Vector3d side = 2 * part.box.half;
