@@ -2,6 +2,7 @@
 
 #include "common/store/local_store.h"
 #include "gtest/gtest.h"
+#include "scanforge/v1/ground.pb.h"
 #include "tests/testing/fake_clock.h"
 #include "tests/testing/temp_dir.h"
 
@@ -255,6 +256,26 @@ TEST_F(JobQueueTest, DependenciesOrderAndPropagateFailure) {
   // A job whose dependency already succeeded is ready at once.
   v1::Job e = Submit("k", 0, {a.id()});
   EXPECT_EQ(Lease()->id(), e.id());
+}
+
+TEST_F(JobQueueTest, AJobWithoutASurveyIsFiledUnderTheSurveyItsParamsName) {
+  v1::GroundParams params;
+  params.set_survey_id("s-from-params");
+  v1::SubmitJobRequest request;
+  request.set_kind("k");
+  request.set_queue_unserved(true);
+  request.mutable_params()->PackFrom(params);
+  absl::StatusOr<v1::SubmitJobResponse> response = queue_->Submit(request);
+  ASSERT_TRUE(response.ok()) << response.status();
+  EXPECT_EQ(response->job().survey_id(), "s-from-params");
+  // The request's own survey wins; params without a survey_id leave it empty.
+  request.set_survey_id("s-from-request");
+  EXPECT_EQ(queue_->Submit(request)->job().survey_id(), "s-from-request");
+  v1::SubmitJobRequest bare;
+  bare.set_kind("k");
+  bare.set_queue_unserved(true);
+  bare.mutable_params()->PackFrom(v1::GroundLengths());
+  EXPECT_EQ(queue_->Submit(bare)->job().survey_id(), "");
 }
 
 TEST_F(JobQueueTest, IdempotentSubmitReturnsTheSameJob) {
