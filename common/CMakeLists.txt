@@ -20,6 +20,7 @@ target_link_libraries(scanforge_util PUBLIC
 add_library(scanforge_rpc STATIC
   rpc/auth.cc
   rpc/channel.cc
+  rpc/params_survey.cc
   rpc/status.cc
 )
 target_link_libraries(scanforge_rpc PUBLIC scanforge_util gRPC::grpc++ OpenSSL::Crypto)

@@ -7,34 +7,13 @@
 #include "absl/cleanup/cleanup.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "common/rpc/params_survey.h"
 #include "common/store/proto_convert.h"
 #include "common/util/ids.h"
-#include "google/protobuf/descriptor.h"
-#include "google/protobuf/message.h"
 #include "scanforge/v1/data.pb.h"
 
 namespace scanforge {
 namespace {
-
-// The survey a job's params name (their `survey_id` string field), for a request that left its
-// own survey_id empty: the job is filed under it (listings, the survey's results that the
-// interactive services look up). Empty where the params have none or are of an unknown type.
-std::string SurveyOfParams(const google::protobuf::Any& params) {
-  std::string type;
-  if (!google::protobuf::Any::ParseAnyTypeUrl(params.type_url(), &type)) return "";
-  const google::protobuf::Descriptor* descriptor =
-      google::protobuf::DescriptorPool::generated_pool()->FindMessageTypeByName(type);
-  if (descriptor == nullptr) return "";
-  const google::protobuf::FieldDescriptor* field = descriptor->FindFieldByName("survey_id");
-  if (field == nullptr || field->type() != google::protobuf::FieldDescriptor::TYPE_STRING ||
-      field->is_repeated()) {
-    return "";
-  }
-  std::unique_ptr<google::protobuf::Message> message(
-      google::protobuf::MessageFactory::generated_factory()->GetPrototype(descriptor)->New());
-  if (!params.UnpackTo(message.get())) return "";
-  return message->GetReflection()->GetString(*message, field);
-}
 
 constexpr int kMaxAttemptsLimit = 100;
 constexpr int kDefaultPageSize = 100;
@@ -365,8 +344,13 @@ absl::StatusOr<v1::SubmitJobResponse> JobQueue::Submit(const v1::SubmitJobReques
   job.set_id(NewSortableId("j", now));
   job.set_kind(request.kind());
   *job.mutable_params() = request.params();
-  job.set_survey_id(request.survey_id().empty() ? SurveyOfParams(request.params())
-                                                : request.survey_id());
+  // A request without its own survey_id is filed under the one its params name (listings, and
+  // the survey's results that the interactive services look up).
+  job.set_survey_id(request.survey_id());
+  if (job.survey_id().empty()) {
+    absl::StatusOr<std::string> named = ParamsSurveyId(request.params());
+    if (named.ok()) job.set_survey_id(*named);
+  }
   *job.mutable_depends_on() = request.depends_on();
   job.set_idempotency_key(request.idempotency_key());
   job.set_priority(request.priority());

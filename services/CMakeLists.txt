@@ -12,4 +12,4 @@ endforeach()
 
 get_property(adapters GLOBAL PROPERTY SCANFORGE_SERVICE_ADAPTERS)
 add_library(scanforge_services STATIC all_services.cc job_params.cc pipeline_plan.cc)
-target_link_libraries(scanforge_services PUBLIC scanforge_jobs ${adapters})
+target_link_libraries(scanforge_services PUBLIC scanforge_jobs scanforge_rpc ${adapters})

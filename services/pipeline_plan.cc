@@ -1,13 +1,12 @@
 #include "services/pipeline_plan.h"
 
-#include <google/protobuf/message.h>
-
 #include <algorithm>
 #include <cmath>
 #include <memory>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "common/rpc/params_survey.h"
 #include "scanforge/v1/floorplan.pb.h"
 #include "scanforge/v1/ingest.pb.h"
 #include "scanforge/v1/scanplan.pb.h"
@@ -27,21 +26,10 @@ absl::Status SetSurveyId(google::protobuf::Any& params, const std::string& kind,
     if (!empty.ok()) return empty.status();
     with_type = *std::move(empty);
   }
-  const google::protobuf::Descriptor* type =
-      google::protobuf::DescriptorPool::generated_pool()->FindMessageTypeByName(
-          std::string(with_type.type_url().substr(with_type.type_url().rfind('/') + 1)));
-  if (type == nullptr) return absl::InvalidArgumentError(absl::StrCat(kind, ": unknown params"));
-  std::unique_ptr<google::protobuf::Message> message(
-      google::protobuf::MessageFactory::generated_factory()->GetPrototype(type)->New());
-  if (!with_type.UnpackTo(message.get())) {
-    return absl::InvalidArgumentError(absl::StrCat(kind, ": params do not parse"));
+  if (absl::Status s = SetParamsSurveyId(with_type, survey_id); !s.ok()) {
+    return absl::InvalidArgumentError(absl::StrCat(kind, ": ", s.message()));
   }
-  const google::protobuf::FieldDescriptor* field = type->FindFieldByName("survey_id");
-  if (field == nullptr || field->type() != google::protobuf::FieldDescriptor::TYPE_STRING) {
-    return absl::InvalidArgumentError(absl::StrCat(kind, ": params have no survey_id"));
-  }
-  message->GetReflection()->SetString(message.get(), field, survey_id);
-  params.PackFrom(*message);
+  params = std::move(with_type);
   return absl::OkStatus();
 }
 

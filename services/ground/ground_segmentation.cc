@@ -516,28 +516,17 @@ absl::Status GroundSegmentation::GrowGround(const GroundMonitor& monitor, Ground
 }
 
 absl::StatusOr<GrowStepMap> GroundSegmentation::SparseGrowSteps(const GroundResult& result) const {
-  // Each scan's height over its floor from its virtual point; the median of those for a scan
-  // without one.
-  std::vector<double> height(survey_->record().scan_count(), 0);
-  std::vector<double> heights;
+  std::vector<double> measured(survey_->record().scan_count(), 0);
   for (const VirtualPoint& g : result.virtual_points) {
-    if (g.scan < height.size() && g.station_z > g.point.z()) {
-      height[g.scan] = g.station_z - g.point.z();
-      heights.push_back(height[g.scan]);
-    }
+    if (g.scan < measured.size()) measured[g.scan] = ScannerHeight(g);
   }
-  double median = SpacingRule().default_height_m;
-  if (!heights.empty()) {
-    std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
-    median = heights[heights.size() / 2];
-  }
+  const std::vector<double> height = ScannerHeights(std::move(measured), SpacingRule());
   std::vector<GrowStepMap::Station> stations;
   for (uint32_t i = 0; i < height.size(); ++i) {
     absl::StatusOr<v1::ScanRecord> scan = survey_->Scan(i);
     if (!scan.ok()) return scan.status();
     if (!scan->has_origin()) continue;
-    stations.push_back({scan->origin().x(), scan->origin().y(), height[i] > 0 ? height[i] : median,
-                        ScanAngularStep(*scan)});
+    stations.push_back({scan->origin().x(), scan->origin().y(), height[i], ScanAngularStep(*scan)});
   }
   const v1::BoundingBox& bounds = survey_->record().bounds();
   GrowStepMap::Options options;

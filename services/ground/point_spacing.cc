@@ -14,7 +14,30 @@ constexpr double kFieldOfViewRad2 = 2 * kPi * (150.0 * kPi / 180.0);
 
 double RoundTo(double value, double step) { return std::round(value / step) * step; }
 
+// The median of `values` (the upper one of an even count); `empty` where there are none.
+double Median(std::vector<double> values, double empty) {
+  if (values.empty()) return empty;
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
 }  // namespace
+
+double ScannerHeight(const VirtualPoint& floor) {
+  return floor.station_z > floor.point.z() ? floor.station_z - floor.point.z() : 0;
+}
+
+std::vector<double> ScannerHeights(std::vector<double> measured, const SpacingRule& rule) {
+  std::vector<double> known;
+  for (double h : measured) {
+    if (h > 0) known.push_back(h);
+  }
+  const double median = Median(std::move(known), rule.default_height_m);
+  for (double& h : measured) {
+    if (!(h > 0)) h = median;
+  }
+  return measured;
+}
 
 double RingSpacing(double rho, double h, double step_rad) {
   return (rho * rho + h * h) * step_rad / h;
@@ -97,7 +120,7 @@ absl::StatusOr<DerivedLengths> DeriveLengths(const SurveyReader& survey,
     scans.push_back(*std::move(scan));
   }
   DerivedLengths out;
-  std::vector<double> heights;
+  std::vector<double> measured;
   for (const v1::ScanRecord& scan : scans) {
     ScanSpacing s;
     s.scan = scan.index();
@@ -105,23 +128,16 @@ absl::StatusOr<DerivedLengths> DeriveLengths(const SurveyReader& survey,
     s.step_rad = ScanAngularStep(scan);
     s.step_from_grid = scan.columns() > 1;
     absl::StatusOr<VirtualPoint> floor = ExtractVirtualPoint(scan, virtual_points);
-    if (floor.ok() && floor->station_z > floor->point.z()) {
-      s.scanner_height = floor->station_z - floor->point.z();
-      heights.push_back(s.scanner_height);
-    }
+    measured.push_back(floor.ok() ? ScannerHeight(*floor) : 0);
     out.scans.push_back(s);
   }
-  double fallback_height = rule.default_height_m;
-  if (!heights.empty()) {
-    std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
-    fallback_height = heights[heights.size() / 2];
-  }
+  const std::vector<double> heights = ScannerHeights(std::move(measured), rule);
   const std::vector<double> reach = StationReach(scans, record.bounds(), rule);
   double widest = 0;
   std::vector<double> typical;  // each scan's ring spacing at half its cell's area
   for (size_t i = 0; i < scans.size(); ++i) {
     ScanSpacing& s = out.scans[i];
-    if (s.scanner_height <= 0) s.scanner_height = fallback_height;
+    s.scanner_height = heights[i];
     s.reach = reach[i];
     const double h = s.scanner_height;
     s.ring_spacing = RingSpacing(s.reach, h, s.step_rad);
@@ -137,11 +153,7 @@ absl::StatusOr<DerivedLengths> DeriveLengths(const SurveyReader& survey,
   out.normal_radius = std::min(radius, rule.max_normal_radius);
   out.voxel_size =
       std::clamp(RoundTo(radius / rule.radius_per_voxel, 0.0005), rule.min_voxel, rule.max_voxel);
-  double median = 0;
-  if (!typical.empty()) {
-    std::nth_element(typical.begin(), typical.begin() + typical.size() / 2, typical.end());
-    median = typical[typical.size() / 2];
-  }
+  const double median = Median(std::move(typical), 0);
   out.grid_resolution = std::clamp(RoundTo(rule.ring_factor * median / rule.radius_per_cell, 0.005),
                                    rule.min_cell, rule.max_cell);
   return out;

@@ -84,6 +84,12 @@ struct DerivedLengths {
 std::vector<double> StationReach(const std::vector<v1::ScanRecord>& scans,
                                  const v1::BoundingBox& bounds, const SpacingRule& rule);
 
+// A scanner's height over the floor its virtual point found (0: none, the floor above it).
+double ScannerHeight(const VirtualPoint& floor);
+// Each scan's scanner height: `measured[i]` where above 0, else the median of those measured
+// (SpacingRule::default_height_m where none is).
+std::vector<double> ScannerHeights(std::vector<double> measured, const SpacingRule& rule);
+
 // The radial distance between a scanner's floor rings at horizontal distance `rho`, the scanner
 // `h` above the floor with angular step `step_rad`.
 double RingSpacing(double rho, double h, double step_rad);

@@ -290,11 +290,13 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
   // for its area (the grid passes, the gap filling, the maps) rather than for its points.
   std::vector<GroundPhase> steps;
   auto step_start = std::chrono::steady_clock::now();
+  // Ends the step begun at step_start; returns its seconds.
   auto end_step = [&](const char* name, uint64_t in, uint64_t out) {
     const auto now = std::chrono::steady_clock::now();
-    steps.push_back(
-        GroundPhase{name, in, out, std::chrono::duration<double>(now - step_start).count()});
+    const double seconds = std::chrono::duration<double>(now - step_start).count();
+    steps.push_back(GroundPhase{name, in, out, seconds});
     step_start = now;
+    return seconds;
   };
 
   // The colour scale of the ground E57 and the height map: the measured cells' heights, so that
@@ -404,7 +406,7 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
   grid.set_fill_seconds(fill->seconds);
   const uint64_t cells = static_cast<uint64_t>(frame.width) * frame.height;
   const uint64_t floor_cells = static_cast<uint64_t>(fill->cells_measured + fill->cells_filled);
-  end_step("gap_filling", cells, floor_cells);
+  const double fill_seconds = end_step("gap_filling", cells, floor_cells);
   grid.set_min_z(low);
   grid.set_max_z(high);
 
@@ -461,11 +463,11 @@ absl::StatusOr<v1::GroundReport> RunGroundJob(const SurveyReader& survey,
     if (absl::Status s = CheckFlatness(**filled, options, report); !s.ok()) return s;
   }
 
-  end_step("maps", cells, cells);
+  const double maps_seconds = end_step("maps", cells, cells);
   const double floor_m2 = static_cast<double>(floor_cells) * frame.resolution * frame.resolution;
   grid.set_floor_area_m2(floor_m2);
   if (floor_m2 > 0) {
-    grid.set_area_seconds_per_1000_m2((steps[1].seconds + steps[2].seconds) / floor_m2 * 1e3);
+    grid.set_area_seconds_per_1000_m2((fill_seconds + maps_seconds) / floor_m2 * 1e3);
   }
   result->phases.insert(result->phases.end(), steps.begin(), steps.end());
   for (const GroundPhase& phase : result->phases) {
