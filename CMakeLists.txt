@@ -19,7 +19,11 @@ find_package(OpenSSL REQUIRED)
 find_package(GTest CONFIG REQUIRED)
 find_package(benchmark CONFIG REQUIRED)
 find_package(Eigen3 CONFIG REQUIRED)
+# The libraries link OpenCV's core and imgproc; imgcodecs (with GDAL and the like behind it) only
+# the tests that read our PNGs back with an independent decoder.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
 
 enable_testing()
 include(cmake/fuzz.cmake)

@@ -23,7 +23,6 @@ target_link_libraries(scanforge-gateway PRIVATE scanforge_gateway scanforge_dash
 # beside the gRPC one, served by cpp-httplib (Debian's libcpp-httplib-dev).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-find_package(PNG REQUIRED)
 add_library(scanforge_dashboard STATIC
   http/dashboard.cc
   http/dashboard_flags.cc
@@ -43,7 +42,8 @@ add_library(scanforge_dashboard STATIC
   http/upload_sessions.cc
 )
 target_link_libraries(scanforge_dashboard PUBLIC
-  scanforge_gateway scanforge_services scanforge_cli PkgConfig::HTTPLIB OpenSSL::SSL PNG::PNG
+  scanforge_gateway scanforge_services scanforge_cli scanforge_raster PkgConfig::HTTPLIB
+  OpenSSL::SSL PNG::PNG
   spdlog::spdlog)
 target_compile_definitions(scanforge_dashboard PRIVATE
   SCANFORGE_SOURCE_WEB_ROOT="${CMAKE_SOURCE_DIR}/web")

@@ -9,9 +9,10 @@ add_library(scanforge_raster STATIC
   histogram.cc
   legend.cc
   map_layout.cc
+  png_encoder.cc
   region_boxes.cc
   scale_bar.cc
 )
 target_include_directories(scanforge_raster SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(scanforge_raster PUBLIC absl::status absl::statusor absl::strings
-  absl::str_format PRIVATE ${OpenCV_LIBS})
+  absl::str_format PRIVATE opencv_core opencv_imgproc PNG::PNG ZLIB::ZLIB)

@@ -1,12 +1,12 @@
 #include "common/raster/canvas.h"
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <utility>
 #include <vector>
 
 #include "absl/status/status.h"
+#include "common/raster/png_encoder.h"
 
 namespace scanforge {
 namespace {
@@ -57,11 +57,11 @@ int Canvas::TextHeight(const std::string& text) {
 }
 
 absl::StatusOr<std::string> Canvas::EncodePng() const {
-  std::vector<uchar> buffer;
-  if (!cv::imencode(".png", *pixels_, buffer)) {
-    return absl::InternalError("PNG encoding failed");
-  }
-  return std::string(buffer.begin(), buffer.end());
+  return scanforge::EncodePng(PngPixels{.width = width_,
+                                        .height = height_,
+                                        .order = PngPixels::Order::kBgr,
+                                        .stride = step_,
+                                        .data = data_});
 }
 
 }  // namespace scanforge

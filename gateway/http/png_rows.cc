@@ -4,7 +4,6 @@
 
 #include <csetjmp>
 #include <cstdio>
-#include <vector>
 
 #include "absl/strings/str_cat.h"
 
@@ -66,38 +65,6 @@ bool ProcessData(PngRowReader::State* state, png_bytep data, size_t size) {
   return true;
 }
 
-void WriteToString(png_structp png, png_bytep data, size_t size) {
-  static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<char*>(data), size);
-}
-
-void Flush(png_structp) {}
-
-struct EncodeState {
-  png_structp png = nullptr;
-  png_infop info = nullptr;
-  std::vector<png_bytep> rows;
-  std::string out;
-  char error_message[256] = {};
-};
-
-void OnEncodeError(png_structp png, png_const_charp message) {
-  auto* state = static_cast<EncodeState*>(png_get_error_ptr(png));
-  std::snprintf(state->error_message, sizeof(state->error_message), "%s", message);
-  png_longjmp(png, 1);
-}
-
-bool Encode(EncodeState* state, int width, int height) {
-  if (setjmp(png_jmpbuf(state->png))) return false;
-  png_set_write_fn(state->png, &state->out, WriteToString, Flush);
-  png_set_IHDR(state->png, state->info, width, height, 8, PNG_COLOR_TYPE_RGB_ALPHA,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  // Tiles are made once and cached: a fast level is enough.
-  png_set_compression_level(state->png, 3);
-  png_set_rows(state->png, state->info, state->rows.data());
-  png_write_png(state->png, state->info, PNG_TRANSFORM_IDENTITY, nullptr);
-  return true;
-}
-
 }  // namespace
 
 absl::StatusOr<std::unique_ptr<PngRowReader>> PngRowReader::Create(HeaderFn header, RowFn row) {
@@ -138,23 +105,6 @@ absl::Status PngRowReader::Finish() {
         absl::StrCat("the PNG ended after ", state_->rows, " of ", state_->height, " rows"));
   }
   return absl::OkStatus();
-}
-
-absl::StatusOr<std::string> EncodeRgbaPng(int width, int height, absl::Span<const uint8_t> rgba) {
-  if (width <= 0 || height <= 0 || rgba.size() != static_cast<size_t>(width) * height * 4) {
-    return absl::InvalidArgumentError("EncodeRgbaPng: size and pixels disagree");
-  }
-  EncodeState state;
-  state.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, OnEncodeError, OnWarning);
-  if (state.png == nullptr) return absl::ResourceExhaustedError("cannot start a PNG encoder");
-  state.info = png_create_info_struct(state.png);
-  for (int y = 0; y < height; ++y) {
-    state.rows.push_back(const_cast<png_bytep>(rgba.data()) + static_cast<size_t>(y) * width * 4);
-  }
-  const bool ok = state.info != nullptr && Encode(&state, width, height);
-  png_destroy_write_struct(&state.png, state.info != nullptr ? &state.info : nullptr);
-  if (!ok) return absl::InternalError(absl::StrCat("PNG encoding: ", state.error_message));
-  return std::move(state.out);
 }
 
 }  // namespace scanforge::http

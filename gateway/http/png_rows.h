@@ -37,9 +37,6 @@ class PngRowReader {
   std::unique_ptr<State> state_;
 };
 
-// An 8-bit RGBA image as PNG.
-absl::StatusOr<std::string> EncodeRgbaPng(int width, int height, absl::Span<const uint8_t> rgba);
-
 }  // namespace scanforge::http
 
 #endif  // SCANFORGE_GATEWAY_HTTP_PNG_ROWS_H_

@@ -3,9 +3,16 @@
 #include <algorithm>
 
 #include "absl/strings/str_cat.h"
-#include "gateway/http/png_rows.h"
+#include "common/raster/png_encoder.h"
 
 namespace scanforge::http {
+namespace {
+
+// Tiles are made once and cached: a fast level is enough, and a map's tiles are not runs alone
+// (hillshades, colour ramps), so zlib's full search.
+constexpr PngEncoderOptions kTileEncoding{.compression_level = 3, .run_length = false};
+
+}  // namespace
 
 PyramidInfo PyramidOf(int width, int height, int tile_size) {
   PyramidInfo info{width, height, tile_size, 1};
@@ -72,13 +79,14 @@ absl::Status TilePyramidBuilder::FlushBand(size_t level) {
   const int tile = info_.tile_size;
   const int y = l.band_first_row / tile;
   for (int x0 = 0, x = 0; x0 < l.width; x0 += tile, ++x) {
-    const int w = std::min(tile, l.width - x0);
-    std::vector<uint8_t> pixels(static_cast<size_t>(w) * l.band_rows * 4);
-    for (int row = 0; row < l.band_rows; ++row) {
-      const auto from = l.band.begin() + (static_cast<ptrdiff_t>(row) * l.width + x0) * 4;
-      std::copy(from, from + w * 4, pixels.begin() + static_cast<ptrdiff_t>(row) * w * 4);
-    }
-    absl::StatusOr<std::string> png = EncodeRgbaPng(w, l.band_rows, pixels);
+    // A tile is cut from the band in place: its rows lie the band's width apart.
+    absl::StatusOr<std::string> png =
+        EncodePng(PngPixels{.width = std::min(tile, l.width - x0),
+                            .height = l.band_rows,
+                            .order = PngPixels::Order::kRgba,
+                            .stride = static_cast<size_t>(l.width) * 4,
+                            .data = l.band.data() + static_cast<size_t>(x0) * 4},
+                  kTileEncoding);
     if (!png.ok()) return png.status();
     if (absl::Status s = emit_(static_cast<int>(level), x, y, *png); !s.ok()) return s;
   }

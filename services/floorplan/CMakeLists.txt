@@ -15,7 +15,7 @@ add_library(scanforge_floorplan STATIC
   voxel_size.cc
 )
 target_link_libraries(scanforge_floorplan PUBLIC scanforge_ground scanforge_survey scanforge_util
-  Eigen3::Eigen ${OpenCV_LIBS} absl::status absl::statusor absl::strings
+  Eigen3::Eigen opencv_core opencv_imgproc absl::status absl::statusor absl::strings
   absl::flat_hash_map absl::flat_hash_set absl::inlined_vector absl::synchronization
   Threads::Threads)
 # The ray tracing's inner loop is most of the run time.

@@ -6,6 +6,7 @@
 #include <tuple>
 #include <vector>
 
+#include "common/raster/png_encoder.h"
 #include "gateway/http/png_rows.h"
 #include "gtest/gtest.h"
 
@@ -54,7 +55,11 @@ TEST(TilePyramidTest, TilesPutTheImageBackTogether) {
       p[3] = 255;
     }
   }
-  absl::StatusOr<std::string> png = EncodeRgbaPng(width, height, source.rgba);
+  absl::StatusOr<std::string> png = EncodePng(PngPixels{.width = width,
+                                                        .height = height,
+                                                        .order = PngPixels::Order::kRgba,
+                                                        .stride = static_cast<size_t>(width) * 4,
+                                                        .data = source.rgba.data()});
   ASSERT_TRUE(png.ok()) << png.status();
 
   std::map<std::tuple<int, int, int>, Image> tiles;
@@ -101,7 +106,11 @@ TEST(TilePyramidTest, TilesPutTheImageBackTogether) {
 
 TEST(TilePyramidTest, ATruncatedPngIsAnError) {
   std::vector<uint8_t> pixels(16 * 16 * 4, 100);
-  absl::StatusOr<std::string> png = EncodeRgbaPng(16, 16, pixels);
+  absl::StatusOr<std::string> png = EncodePng(PngPixels{.width = 16,
+                                                        .height = 16,
+                                                        .order = PngPixels::Order::kRgba,
+                                                        .stride = 16 * 4,
+                                                        .data = pixels.data()});
   ASSERT_TRUE(png.ok());
   absl::StatusOr<std::unique_ptr<PngRowReader>> reader =
       PngRowReader::Create([](int, int) { return absl::OkStatus(); },
