@@ -123,6 +123,58 @@ size_t WholeCell(const CandidateTile& t, size_t c) {
   return row * t.layout.cells() + column;
 }
 
+// Per index cell of a window's tile, the kept candidates this thread has not seen claimed yet,
+// with their coordinates. A member's step tests only these and drops each one it finds claimed
+// (by itself or by another thread), so on floor already grown a step costs the cells it looks
+// at, not their points: on sparse surveys a step reaches hundreds of points, nearly all claimed.
+// A cell left empty holds nothing to claim, for good (claims only ever close cells).
+class OpenCandidates {
+ public:
+  struct Entry {
+    float x, y, z;
+    uint32_t i;  // index in the tile (or halo)
+  };
+
+  void Fill(const CandidateTile& t, const GroundTileState& state, const TileBits& closed) {
+    const size_t cells = t.cell_start.size() - 1;
+    begin_.resize(cells);
+    end_.resize(cells);
+    entries_.clear();
+    for (size_t c = 0; c < cells; ++c) {
+      begin_[c] = static_cast<uint32_t>(entries_.size());
+      if (!closed.Test(WholeCell(t, c))) {
+        for (uint32_t i = t.cell_start[c]; i < t.cell_start[c + 1]; ++i) {
+          const uint32_t source = t.Source(i);
+          if (state.keep.Test(source) && !state.member.Test(source)) {
+            entries_.push_back(Entry{t.x[i], t.y[i], t.z[i], i});
+          }
+        }
+      }
+      end_[c] = static_cast<uint32_t>(entries_.size());
+    }
+  }
+
+  size_t cells() const { return begin_.size(); }
+  bool Empty(size_t c) const { return begin_[c] == end_[c]; }
+
+  // Calls drop(entry) for each open candidate of cell c; those it returns true for leave.
+  template <typename Drop>
+  void Visit(size_t c, Drop&& drop) {
+    uint32_t j = begin_[c];
+    while (j < end_[c]) {
+      if (drop(entries_[j])) {
+        entries_[j] = entries_[--end_[c]];
+      } else {
+        ++j;
+      }
+    }
+  }
+
+ private:
+  std::vector<Entry> entries_;
+  std::vector<uint32_t> begin_, end_;
+};
+
 }  // namespace
 
 SeedFinder::SeedFinder(const std::vector<VirtualPoint>& inliers, double tile_size,
@@ -280,23 +332,10 @@ absl::StatusOr<uint64_t> GrowRegion(const std::vector<GroundSeed>& seeds, Ground
       // Claimed points of the neighbours' halos, by their index in the halo.
       std::array<std::vector<uint32_t>, 9> outgoing;
       uint64_t added = 0;
-      // Per index cell of the window, how many kept candidates this thread has not seen claimed
-      // yet: an upper bound on the cell's open points (other threads only lower it), so a cell
-      // at zero holds nothing left to claim and its points need no distance test. On dense
-      // floor most cells close early, which makes this most of the phase's speed.
-      std::array<std::vector<uint32_t>, 9> open;
+      std::array<OpenCandidates, 9> open;
       for (int slot = 0; slot < 9; ++slot) {
         const CandidateTile* t = window->tile(slot);
-        if (t == nullptr) continue;
-        open[slot].assign(t->cell_start.size() - 1, 0);
-        for (size_t c = 0; c + 1 < t->cell_start.size(); ++c) {
-          if (closed_cells[slot]->Test(WholeCell(*t, c))) continue;
-          uint32_t n = 0;
-          for (uint32_t i = t->cell_start[c]; i < t->cell_start[c + 1]; ++i) {
-            n += states[slot]->keep.Test(t->Source(i)) && !states[slot]->member.Test(t->Source(i));
-          }
-          open[slot][c] = n;
-        }
+        if (t != nullptr) open[slot].Fill(*t, *states[slot], *closed_cells[slot]);
       }
       // Hands the claimed border points to their tiles and takes the work handed to this tile
       // meanwhile, which is done on the window already loaded: false when there is none. A
@@ -305,8 +344,8 @@ absl::StatusOr<uint64_t> GrowRegion(const std::vector<GroundSeed>& seeds, Ground
       // smaller than the survey were mostly such points).
       auto more = [&] {
         for (int slot = 0; slot < 9; ++slot) {
-          for (size_t c = 0; c < open[slot].size(); ++c) {
-            if (open[slot][c] == 0) closed_cells[slot]->Set(WholeCell(*window->tile(slot), c));
+          for (size_t c = 0; c < open[slot].cells(); ++c) {
+            if (open[slot].Empty(c)) closed_cells[slot]->Set(WholeCell(*window->tile(slot), c));
           }
         }
         for (int slot = 0; slot < 9; ++slot) {
@@ -332,30 +371,31 @@ absl::StatusOr<uint64_t> GrowRegion(const std::vector<GroundSeed>& seeds, Ground
             [&](int slot, const CandidateTile& t, int first, int last, float qx, float qy) {
               GroundTileState* state = states[slot];
               for (int c = first; c <= last; ++c) {
-                uint32_t& left = open[slot][c];
-                if (left == 0) continue;
-                for (uint32_t i = t.cell_start[c]; i < t.cell_start[c + 1]; ++i) {
-                  const float dx = t.x[i] - qx, dy = t.y[i] - qy, dz = t.z[i] - kz;
+                open[slot].Visit(c, [&](const OpenCandidates::Entry& e) {
+                  const float dx = e.x - qx, dy = e.y - qy, dz = e.z - kz;
                   const float d2 = dx * dx + dy * dy;
-                  if (d2 + dz * dz >= r2) continue;
+                  if (d2 + dz * dz >= r2) return false;
                   // (3.10): the step to the member must be less steep than I_max, or (ours)
                   // than the floor's slope onto a point of a sloped surface (a ramp), and no
                   // higher than a step a floor has. A wall's or a box's foot fits level (the
                   // crease refit), so only I_max lets the grow onto it.
                   if (std::abs(dz) >= max_step || dz * dz >= floor_slope * floor_slope * d2) {
-                    continue;
+                    return false;
                   }
-                  const uint32_t index = t.Source(i);
-                  if (dz * dz >= max_slope * max_slope * d2 && !state->sloped.Test(index)) continue;
-                  if (!state->keep.Test(index) || !state->member.TestAndSet(index)) continue;
+                  const uint32_t index = t.Source(e.i);
+                  if (dz * dz >= max_slope * max_slope * d2 && !state->sloped.Test(index)) {
+                    return false;
+                  }
+                  // Claimed here or by another thread: open no more either way.
+                  if (!state->member.TestAndSet(index)) return true;
                   ++added;
-                  if (left > 0) --left;
                   if (slot == TileWindow::kCenter) {
                     stack.push_back(index);
                   } else {
-                    outgoing[slot].push_back(i);
+                    outgoing[slot].push_back(e.i);
                   }
-                }
+                  return true;
+                });
               }
             });
       }
