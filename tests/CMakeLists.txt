@@ -7,6 +7,7 @@ link_libraries(scanforge_util)
 add_executable(unit_tests
   common/auth_test.cc
   common/blob_store_test.cc
+  common/numbers_test.cc
   common/params_survey_test.cc
   gateway/job_queue_kinds_test.cc
   gateway/job_queue_test.cc

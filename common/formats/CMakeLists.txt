@@ -1,7 +1,7 @@
 # Point-cloud formats: the shared reader/writer interface, then one folder per format.
 add_library(scanforge_formats_core STATIC byte_source.cc partial_file.cc single_cloud_scan.cc)
 target_link_libraries(scanforge_formats_core PUBLIC absl::status absl::statusor absl::strings
-  absl::span Eigen3::Eigen)
+  absl::span Eigen3::Eigen scanforge_util)
 
 add_subdirectory(e57)
 add_subdirectory(las)

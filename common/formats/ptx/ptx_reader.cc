@@ -13,6 +13,7 @@
 #include "absl/strings/escaping.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/string_view.h"
+#include "common/util/numbers.h"
 
 namespace scanforge {
 namespace {
@@ -49,7 +50,7 @@ ParsedLine ParseNumbers(absl::string_view line, double* values) {
       ++parsed.count;
       return parsed;
     }
-    const auto [next, error] = std::from_chars(p, end, values[parsed.count]);
+    const auto [next, error] = DecimalFromChars(p, end, values[parsed.count]);
     if (error != std::errc() || (next < end && !IsBlank(*next))) {
       const char* token_end = p;
       while (token_end < end && !IsBlank(*token_end)) ++token_end;

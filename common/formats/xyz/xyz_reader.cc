@@ -13,6 +13,7 @@
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/string_view.h"
+#include "common/util/numbers.h"
 
 namespace scanforge {
 namespace {
@@ -135,7 +136,7 @@ ParsedLine ParseNumbers(absl::string_view line, char separator, double* values) 
       ++parsed.count;
       return parsed;
     }
-    const auto [next, error] = std::from_chars(p, end, values[parsed.count]);
+    const auto [next, error] = DecimalFromChars(p, end, values[parsed.count]);
     if (error != std::errc() || (next < end && !IsBlank(*next) && !is_separator(*next))) {
       return fail(ParsedLine::kNotANumber, p);
     }
