@@ -4,12 +4,14 @@
 # apart, 2 mm + 10 ppm range noise, mixed pixels at edges, outliers, tilt, registration error,
 # slopes, a ramp, a pit, a mezzanine with stations on it).
 #
-# Ours: `scanforge ground SURVEY.ptx --out=DIR`: the PTX read and tiled into a fresh store, the
-# segmentation, classified.las, ground.e57, the filled height grid and its provenance, the
-# deviation map, the analysis and the three PNGs. PMF: pcl_progressive_morphological_filter
-# -approximate on the same points as a binary PCD (its fastest input), at cells 1 m and 0.5 m
-# (its best F1 on the matrix rows; bench/ground/README.md), writing its ground as PCD. Both
-# under /usr/bin/time: wall seconds and peak RSS. One run each.
+# Ours: `scanforge ground SURVEY.ptx --out=DIR`, and the same from E57 (the issue takes either:
+# PTX in text, E57 binary): the file read and tiled into a fresh store (a
+# data directory of its own, as a new user in an empty folder has), the segmentation,
+# classified.las, ground.e57, the filled height grid and its provenance, the deviation map, the
+# analysis and the three PNGs. PMF: pcl_progressive_morphological_filter -approximate on the
+# same points as a binary PCD (its fastest input), at cells 1 m and 0.5 m (its best F1 on the
+# matrix rows; bench/ground/README.md), writing its ground as PCD. Both under /usr/bin/time:
+# wall seconds and peak RSS. One run each.
 #
 # Usage: bench/ground/end_to_end.sh BUILD_DIR [WORK_DIR]
 set -euo pipefail
@@ -31,26 +33,36 @@ timed() {  # prints "seconds rss_mib" of the command, its output to $work/log
   /usr/bin/time -f "%e %M" -o "$work/time" "$@" >>"$work/log" 2>&1
   awk '{printf "%.2f %.0f", $1, $2 / 1024}' "$work/time"
 }
-printf "%-10s | %9s | %6s | %-24s | %-24s | %-24s\n" row points scans "ours s (MiB), M pts/s" \
-  "PMF 1 m s (MiB), ratio" "PMF 0.5 m s (MiB), ratio"
+printf "%-10s | %9s | %5s | %-15s | %-15s | %-15s | %-15s | %s\n" row points scans \
+  "ours PTX s (MiB)" "ours E57 s (MiB)" "PMF 1 m s (MiB)" "PMF 0.5 m s (MiB)" "ratio PTX, E57"
 for row in "${rows[@]}"; do
   name="${row%% *}" args="${row#* }"
   dir="$work/$name"
   rm -rf "$dir"
-  # shellcheck disable=SC2086
-  "$scanforge" simulate --out="$dir/ptx" --format=ptx $args $common >>"$work/log" 2>&1
-  # shellcheck disable=SC2086
-  "$scanforge" simulate --out="$dir/pcd" --format=pcd $args $common >>"$work/log" 2>&1
+  for format in ptx e57 pcd; do
+    # shellcheck disable=SC2086
+    "$scanforge" simulate --out="$dir/$format" --format="$format" $args $common >>"$work/log" 2>&1
+  done
   points=$(awk '/^POINTS/ {print $2 + 0; exit}' "$dir/pcd/points.pcd")
   scans=$(grep -c '"origin"' "$dir/ptx/survey.json" || true)
-  read -r ours ours_mib <<<"$(timed "$scanforge" ground "$dir/ptx/points.ptx" --out="$dir/ours")"
-  out=("$(printf "%.2f (%s), %.2f" "$ours" "$ours_mib" "$(awk -v n="$points" -v s="$ours" 'BEGIN{print n / s / 1e6}')")")
+  cells=() ours=()
+  for format in ptx e57; do
+    read -r s mib <<<"$(timed "$scanforge" ground "$dir/$format/points.$format" \
+      --data_dir="$dir/store_$format" --out="$dir/ours_$format")"
+    ours+=("$s")
+    cells+=("$(printf "%.2f (%s)" "$s" "$mib")")
+  done
+  pmf_best=""
   for cell in 1 0.5; do
     read -r s mib <<<"$(timed "$pmf" "$dir/pcd/points.pcd" "$dir/pmf.pcd" -approximate 1 \
       -cell_size "$cell" -max_window_size 3 -slope 0.5 -initial_distance 0.02 -max_distance 0.1)"
-    out+=("$(printf "%.2f (%s), %.2f" "$s" "$mib" "$(awk -v a="$ours" -v b="$s" 'BEGIN{print a / b}')")")
+    cells+=("$(printf "%.2f (%s)" "$s" "$mib")")
+    pmf_best=$(awk -v a="$s" -v b="$pmf_best" 'BEGIN{print (b == "" || a < b) ? a : b}')
   done
-  printf "%-10s | %9s | %6s | %-24s | %-24s | %-24s\n" "$name" "$points" "$scans" "${out[@]}"
-  rm -rf "$dir/ptx" "$dir/pcd" "$dir/pmf.pcd"
+  ratios=$(awk -v p="${ours[0]}" -v e="${ours[1]}" -v m="$pmf_best" \
+    'BEGIN{printf "%.2f, %.2f", p / m, e / m}')
+  printf "%-10s | %9s | %5s | %-15s | %-15s | %-15s | %-15s | %s\n" "$name" "$points" "$scans" \
+    "${cells[@]}" "$ratios"
+  rm -rf "$dir/ptx" "$dir/e57" "$dir/pcd" "$dir/pmf.pcd" "$dir"/store_*
 done
-echo "ratio: ours / PMF wall seconds (below 1: ours faster). Logs: $work/log"
+echo "ratio: ours / PMF's faster cell, wall seconds (below 1: ours faster). Logs: $work/log"

@@ -33,11 +33,7 @@ constexpr CrcTables kCrc;
 // Pages are written in batches of this many so that writes are few and large.
 constexpr size_t kWriteBatchPages = 64;
 
-}  // namespace
-
-uint32_t Crc32c(absl::Span<const char> data) {
-  const auto* p = reinterpret_cast<const uint8_t*>(data.data());
-  size_t n = data.size();
+uint32_t Crc32cTables(const uint8_t* p, size_t n) {
   uint32_t crc = 0xffffffff;
   while (n >= 8) {
     const uint32_t lo = LoadLittle<uint32_t>(p) ^ crc;
@@ -50,6 +46,33 @@ uint32_t Crc32c(absl::Span<const char> data) {
   }
   while (n-- > 0) crc = (crc >> 8) ^ kCrc.t[0][(crc ^ *p++) & 0xff];
   return crc ^ 0xffffffff;
+}
+
+#if defined(__x86_64__)
+// SSE 4.2's crc32 instruction computes CRC-32C itself, 8 bytes a step: several times the
+// tables' speed, and every page of an E57 read or written passes through here.
+__attribute__((target("sse4.2"))) uint32_t Crc32cInstruction(const uint8_t* p, size_t n) {
+  uint64_t crc = 0xffffffff;
+  for (; n >= 8; p += 8, n -= 8) crc = __builtin_ia32_crc32di(crc, LoadLittle<uint64_t>(p));
+  uint32_t crc32 = static_cast<uint32_t>(crc);
+  while (n-- > 0) crc32 = __builtin_ia32_crc32qi(crc32, *p++);
+  return crc32 ^ 0xffffffff;
+}
+#endif
+
+}  // namespace
+
+uint32_t Crc32c(absl::Span<const char> data) {
+  const auto* p = reinterpret_cast<const uint8_t*>(data.data());
+#if defined(__x86_64__)
+  static const bool instruction = __builtin_cpu_supports("sse4.2");
+  if (instruction) return Crc32cInstruction(p, data.size());
+#endif
+  return Crc32cTables(p, data.size());
+}
+
+uint32_t Crc32cWithoutInstruction(absl::Span<const char> data) {
+  return Crc32cTables(reinterpret_cast<const uint8_t*>(data.data()), data.size());
 }
 
 absl::StatusOr<std::unique_ptr<PagedReader>> PagedReader::Open(ByteSource* source) {

@@ -23,8 +23,10 @@ namespace scanforge::e57 {
 inline constexpr uint64_t kPageSize = 1024;
 inline constexpr uint64_t kPagePayload = kPageSize - 4;
 
-// CRC-32C (Castagnoli), the checksum of every page.
+// CRC-32C (Castagnoli), the checksum of every page: by the CPU's instruction where it has one.
 uint32_t Crc32c(absl::Span<const char> data);
+// The same from tables, as on a CPU without the instruction.
+uint32_t Crc32cWithoutInstruction(absl::Span<const char> data);
 
 inline uint64_t LogicalToPhysical(uint64_t logical) {
   return logical / kPagePayload * kPageSize + logical % kPagePayload;

@@ -17,6 +17,20 @@ TEST(Crc32c, KnownValues) {
   EXPECT_EQ(Crc32c({}), 0u);
   const std::string zeros(32, '\0');
   EXPECT_EQ(Crc32c(zeros), 0x8A9136AAu);  // RFC 3720 B.4
+  EXPECT_EQ(Crc32cWithoutInstruction(absl::MakeConstSpan("123456789", 9)), 0xE3069283u);
+  EXPECT_EQ(Crc32cWithoutInstruction(zeros), 0x8A9136AAu);
+}
+
+TEST(Crc32c, InstructionAndTablesAgreeAtEveryLengthAndAlignment) {
+  std::mt19937 random(57);
+  std::string bytes(3000, '\0');
+  for (char& c : bytes) c = static_cast<char>(random());
+  for (size_t start = 0; start < 9; ++start) {
+    for (size_t length : {0, 1, 7, 8, 9, 15, 16, 17, 1020, 2990}) {
+      const absl::Span<const char> span(bytes.data() + start, length);
+      EXPECT_EQ(Crc32c(span), Crc32cWithoutInstruction(span)) << start << " " << length;
+    }
+  }
 }
 
 TEST(PagedFile, OffsetMapping) {
