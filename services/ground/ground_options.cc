@@ -50,6 +50,9 @@ absl::Status GroundOptions::Validate() const {
   if (!(wall_foot_sigmas >= 0 && wall_foot_sigmas <= 10)) {
     return absl::InvalidArgumentError("wall_foot_sigmas: must be in [0, 10]");
   }
+  if (!(wall_face_sigmas >= 0 && wall_face_sigmas <= 10)) {
+    return absl::InvalidArgumentError("wall_face_sigmas: must be in [0, 10]");
+  }
   if (!(range_noise_per_m >= 0 && range_noise_per_m <= 0.01)) {
     return absl::InvalidArgumentError("range_noise_per_m: must be in [0, 0.01]");
   }

@@ -64,9 +64,17 @@ struct GroundOptions {
   // wall_foot_sigmas × √(wall_foot_tolerance² + σ_z²) above the floor plane fitted over the
   // other ground voxels within wall_foot_floor_radius (m), σ_z being its range noise projected
   // on z. The tolerance (m, 1σ) is the fitted plane's own error and the slab's roughness under
-  // it; 2σ gives up under 1 % of the floor points at such feet.
+  // it; 2.5σ gives up under 1 % of the floor points at such feet (2σ lost twice as many on the
+  // matrix's dense rows and kept out only a few more of the risers' points).
   double wall_foot_tolerance = 0.0005;
-  double wall_foot_sigmas = 2;
+  double wall_foot_sigmas = 2.5;
+  // Below that height, where the riser's voxels line up into a face (a wall's or a box's
+  // side), a point off the face by less than wall_face_sigmas × √(wall_foot_tolerance² +
+  // σ_h²), σ_h its range noise projected on the horizontal, is the face's lowest millimetres.
+  // The floor beside a face is nearly as dense there as the face's foot, so the band is
+  // narrow: on the matrix's 2.5 mrad row 0.5σ kept out 830 of the risers' points for 510 floor
+  // points, 1σ 1350 for 1120. 0: the height test alone.
+  double wall_face_sigmas = 0.5;
   double wall_foot_floor_radius = 0.025;
   // The scanner's range noise, 1σ = range_noise + range_noise_per_m × range (a datasheet's
   // "1 mm + 10 ppm"): along a steep ray it is height noise, along a grazing one barely any.

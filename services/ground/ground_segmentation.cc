@@ -51,6 +51,9 @@ constexpr double kWallFootReach = 0.05;  // m above a ground voxel searched for 
 // reaches only other foot voxels, and the fit falls back to the voxel's own centroid, which the
 // wall lifts.
 constexpr double kWallFootFitVoxels = 4;
+// The most a riser's voxel centroids may scatter across the line through them for it to be a
+// face (m, rms): a flat side's centroids lie on it within their points' noise.
+constexpr double kFaceRms = 0.003;
 
 class PhaseTimer {
  public:
@@ -114,9 +117,13 @@ class TileCones {
 // rack foot, a person), whose lowest millimetres share the voxel with the floor; the floor there
 // is the plane z + gx (x - cx) + gy (y - cy), (cx, cy) relative to the tile's origin, and its
 // points scatter about it with `variance` (m²), as the floor's voxels around it measured it.
+// Where the riser's face is known (its voxels' centroids line up in xy), the face is the
+// vertical plane through (px, py) along the unit (ux, uy), spanning [t0, t1] along it.
 struct FootFloor {
   float cx, cy, z, gx, gy;
   float variance;
+  bool has_face = false;
+  float px = 0, py = 0, ux = 0, uy = 0, t0 = 0, t1 = 0;
 };
 
 // What the classification knows of one candidate voxel.
@@ -198,6 +205,47 @@ FootFloor FitFloor(const TileWindow& window, uint32_t i, double radius, double m
   return floor;
 }
 
+// A candidate voxel that is not ground: its voxel z and its centroid in the centre tile's frame.
+struct Riser {
+  int64_t z;
+  float x, y, n;
+};
+
+// The face of what rises beside foot voxel k: the line through the centroids of the risers in
+// its 3 × 3 columns within `reach` voxels above it, weighted by their points, where they line
+// up (spread along it at least a voxel, across it less than kFaceRms) -- a wall's or a box's
+// side; a corner, a rack foot or a person spans no line and keeps only the height test.
+template <typename Others>
+void FitFace(const Others& others, const VoxelIndex& k, int64_t reach, double voxel,
+             FootFloor& floor) {
+  double w = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+  for (int64_t dy = -1; dy <= 1; ++dy) {
+    for (int64_t dx = -1; dx <= 1; ++dx) {
+      auto it = others.find({k.x + dx, k.y + dy});
+      if (it == others.end()) continue;
+      for (const Riser& r : it->second) {
+        if (r.z < k.z || r.z > k.z + reach) continue;
+        w += r.n, sx += r.n * r.x, sy += r.n * r.y;
+        sxx += r.n * r.x * r.x, sxy += r.n * r.x * r.y, syy += r.n * r.y * r.y;
+      }
+    }
+  }
+  if (w == 0) return;
+  const double mx = sx / w, my = sy / w;
+  const double cxx = sxx / w - mx * mx, cxy = sxy / w - mx * my, cyy = syy / w - my * my;
+  // The eigenvalues of the 2 × 2 covariance: along the line (major) and across it (minor).
+  const double mean = (cxx + cyy) / 2, half = std::hypot((cxx - cyy) / 2, cxy);
+  const double along = mean + half, across = std::max(0.0, mean - half);
+  if (along < voxel * voxel / 12 || across > kFaceRms * kFaceRms) return;
+  const double angle = 0.5 * std::atan2(2 * cxy, cxx - cyy);
+  const double ux = std::cos(angle), uy = std::sin(angle);
+  const double extent = std::sqrt(3 * along) + voxel / 2;  // a uniform spread's half-length
+  floor.has_face = true;
+  floor.px = static_cast<float>(mx), floor.py = static_cast<float>(my);
+  floor.ux = static_cast<float>(ux), floor.uy = static_cast<float>(uy);
+  floor.t0 = static_cast<float>(-extent), floor.t1 = static_cast<float>(extent);
+}
+
 // The verdicts of the window's centre tile's voxels, and the floor under each foot voxel. The
 // window's halos let a wall just across a tile border, or the floor beyond it, count.
 TileClasses ClassifyVoxels(const TileWindow& window, const GroundTiles& tiles,
@@ -226,13 +274,16 @@ TileClasses ClassifyVoxels(const TileWindow& window, const GroundTiles& tiles,
   // The heights (voxel z) of the voxels not ground in each voxel column: steep ones, and level
   // ones the grow did not reach (a wall near a station, where V holds only its lowest
   // centimetre, fits level).
-  absl::flat_hash_map<std::pair<int64_t, int64_t>, absl::InlinedVector<int64_t, 4>> others;
+  absl::flat_hash_map<std::pair<int64_t, int64_t>, absl::InlinedVector<Riser, 4>> others;
   for (int slot = 0; slot < 9; ++slot) {
     const CandidateTile* t = window.tile(slot);
     for (uint32_t i = 0; t != nullptr && i < t->size(); ++i) {
       if (ground(slot, i)) continue;
       const VoxelIndex k = world_voxel(*t, i);
-      others[{k.x, k.y}].push_back(k.z);
+      others[{k.x, k.y}].push_back(
+          Riser{k.z, static_cast<float>(t->WorldX(i) - center.layout.origin_x()),
+                static_cast<float>(t->WorldY(i) - center.layout.origin_y()),
+                static_cast<float>(t->count[i])});
     }
   }
   std::array<std::vector<bool>, 9> foot;
@@ -248,7 +299,7 @@ TileClasses ClassifyVoxels(const TileWindow& window, const GroundTiles& tiles,
         for (int64_t dx = -1; dx <= 1 && !rises; ++dx) {
           auto it = others.find({k.x + dx, k.y + dy});
           if (it == others.end()) continue;
-          for (int64_t z : it->second) rises |= z >= k.z && z <= k.z + reach;
+          for (const Riser& r : it->second) rises |= r.z >= k.z && r.z <= k.z + reach;
         }
       }
       foot[slot][i] = rises;
@@ -264,9 +315,11 @@ TileClasses ClassifyVoxels(const TileWindow& window, const GroundTiles& tiles,
                                      : PointVerdict::kSteepNormal;
     if (foot[TileWindow::kCenter][i]) {
       v.foot = static_cast<uint32_t>(classes.feet.size());
-      classes.feet.push_back(
+      FootFloor floor =
           FitFloor(window, i, fit_radius, options.floor_slope(),
-                   [&](int slot, uint32_t j) { return ground(slot, j) && !foot[slot][j]; }));
+                   [&](int slot, uint32_t j) { return ground(slot, j) && !foot[slot][j]; });
+      FitFace(others, world_voxel(center, i), reach, voxel, floor);
+      classes.feet.push_back(floor);
     }
     classes.voxels[i] = v;
   }
@@ -743,9 +796,26 @@ absl::Status GroundSegmentation::Classify(const GroundMonitor& monitor,
         const double sigma_z = (options_.range_noise + options_.range_noise_per_m * range) *
                                std::abs(z - o[2]) / std::max(range, 1e-6);
         const double scatter = std::max(sigma_z * sigma_z, static_cast<double>(f.variance));
-        if (above >
-            options_.wall_foot_sigmas *
-                std::sqrt(options_.wall_foot_tolerance * options_.wall_foot_tolerance + scatter)) {
+        const double tolerance2 = options_.wall_foot_tolerance * options_.wall_foot_tolerance;
+        if (above > options_.wall_foot_sigmas * std::sqrt(tolerance2 + scatter)) {
+          verdict[i] = PointVerdict::kWallFoot;
+          continue;
+        }
+        if (!f.has_face) continue;
+        // The lowest millimetres of a face lie as low as the floor beside it, but on the face:
+        // a point there, off the face by less than its range noise projected on the
+        // horizontal, is the riser's. The floor within that of the face is a sliver of a ring
+        // spacing; the face's lowest millimetres are as many of its points as the rings give a
+        // millimetre of height. (Floor farther behind the line was seen through an opening:
+        // under a pallet, through a rack's bottom.)
+        const double lx = x - layout.origin_x() - f.px, ly = y - layout.origin_y() - f.py;
+        const double along = lx * f.ux + ly * f.uy;
+        if (along < f.t0 || along > f.t1) continue;
+        const double across = lx * -f.uy + ly * f.ux;
+        const double sigma_h = (options_.range_noise + options_.range_noise_per_m * range) *
+                               std::hypot(x - o[0], y - o[1]) / std::max(range, 1e-6);
+        if (std::abs(across) <
+            options_.wall_face_sigmas * std::sqrt(tolerance2 + sigma_h * sigma_h)) {
           verdict[i] = PointVerdict::kWallFoot;
         }
       }

@@ -145,7 +145,7 @@ absl::StatusOr<DerivedLengths> DeriveLengths(const SurveyReader& survey,
     typical.push_back(RingSpacing(s.reach / std::sqrt(2.0), h, s.step_rad));
   }
   const double radius = std::clamp(rule.ring_factor * widest, rule.min_radius, rule.max_radius);
-  out.grow_radius = radius;
+  out.grow_radius = std::max(radius, rule.min_grow_radius);
   out.grow_ring_factor = rule.ring_factor;
   if (rule.ring_factor * widest > rule.max_radius) {
     out.sparse_grow_radius = std::min(rule.ring_factor * widest, rule.max_sparse_radius);

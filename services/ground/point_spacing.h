@@ -29,11 +29,11 @@ struct ScanSpacing {
 };
 
 struct SpacingRule {
-  // The grow step and the normal radius are ring_factor × the largest ring spacing (1: reach
-  // the next ring at the far edge of every station's cell), never below the thesis's 5 cm and
-  // never above max_radius: a longer step reaches past objects' feet more than it connects
-  // floor (simulator, F1 at 10 / 15 mrad: 0.9932 / 0.9911 with 1 m, 0.9934 / 0.9925 with 0.5 m,
-  // 0.9941 / 0.9922 with 0.35 m).
+  // The grow step (but see min_grow_radius) and the normal radius are ring_factor × the
+  // largest ring spacing (1: reach the next ring at the far edge of every station's cell),
+  // never below the thesis's 5 cm and never above max_radius: a longer step reaches past
+  // objects' feet more than it connects floor (simulator, F1 at 10 / 15 mrad: 0.9932 / 0.9911
+  // with 1 m, 0.9934 / 0.9925 with 0.5 m, 0.9941 / 0.9922 with 0.35 m).
   double ring_factor = 2.5;
   double min_radius = 0.05;
   double max_radius = 0.35;
@@ -42,6 +42,13 @@ struct SpacingRule {
   // matrix row: floor not reached 275 -> 111 points, F1 0.9957 -> 0.9967 (one 0.7 m step
   // everywhere took precision from 0.9985 to 0.9973).
   double max_sparse_radius = 0.7;
+  // The grow step never falls below this however dense the scans: it must also cross the
+  // shadows that small things on the floor cast (a rack upright's foot, a pallet's block, a
+  // cable), which do not shrink with the scan's step, and the floor behind them is reached
+  // through them or not at all. The slope and step tests, not the step's length, keep the grow
+  // off what stands there. 1.2 mrad matrix row (derived step 0.13 m): floor not reached in a
+  // rack's flue 4091 -> 792 points, F1 0.9987 -> 0.9991, the same precision.
+  double min_grow_radius = 0.25;
   // The normal radius stops here: a fit over a metre mixes a pallet's top with the floor around
   // it and calls it a slope; points with too few neighbours are left to the grow (thesis). On the
   // simulator at 15 mrad: F1 0.910 at 1 m, 0.977 at 0.3 m, 0.990 at 0.15 m, 0.991 at 0.1 m.

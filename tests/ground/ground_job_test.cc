@@ -140,12 +140,15 @@ TEST_F(GroundJobTest, WritesEveryDeliverable) {
     EXPECT_NEAR(scan.ring_spacing_m(), (rho * rho + h * h) * scan.step_mrad() * 1e-3 / h, 1e-9);
     widest = std::max(widest, scan.ring_spacing_m());
   }
-  EXPECT_NEAR(lengths.grow_radius(), std::clamp(2.5 * widest, 0.05, 0.35), 1e-9);
+  // The ring length: the normal radius and the voxel follow it, the grow step too but never
+  // below 0.25 m (the shadows of small things on the floor).
+  const double ring_length = std::clamp(2.5 * widest, 0.05, 0.35);
+  EXPECT_NEAR(lengths.grow_radius(), std::max(ring_length, 0.25), 1e-9);
   // Past 0.35 m the step grows far from the stations, up to 0.7 m.
   EXPECT_NEAR(lengths.sparse_grow_radius(), 2.5 * widest > 0.35 ? std::min(2.5 * widest, 0.7) : 0,
               1e-9);
-  EXPECT_EQ(lengths.normal_radius(), std::min(lengths.grow_radius(), 0.1));
-  EXPECT_NEAR(lengths.voxel_size(), std::clamp(lengths.grow_radius() / 10, 0.005, 0.025), 0.0005);
+  EXPECT_EQ(lengths.normal_radius(), std::min(ring_length, 0.1));
+  EXPECT_NEAR(lengths.voxel_size(), std::clamp(ring_length / 10, 0.005, 0.025), 0.0005);
 
   // The report on disk is the report returned.
   v1::GroundReport parsed;

@@ -53,8 +53,10 @@ TEST_P(GroundMatrixTest, DefaultsHoldTheirScore) {
 INSTANTIATE_TEST_SUITE_P(
     Surveys, GroundMatrixTest,
     ::testing::Values(
-        Cell{"5mrad", 16, 12, 5, 6, 0.997}, Cell{"15mrad", 24, 16, 15, 8, 0.996},
-        Cell{"registration_tilt", 16, 12, 5, 6, 0.997,
+        // The bar at ≤ 2.5 mrad is 0.999: measured 0.9990 (bench/ground/README.md).
+        Cell{"2_5mrad", 16, 12, 2.5, 7, 0.9985}, Cell{"5mrad", 16, 12, 5, 6, 0.998},
+        Cell{"15mrad", 24, 16, 15, 8, 0.996},
+        Cell{"registration_tilt", 16, 12, 5, 6, 0.998,
              [](simulate::SurveyOptions& s) {
                s.max_registration_shift = 0.002;
                s.max_registration_turn_deg = 0.005;

@@ -675,9 +675,12 @@ TEST(UnreachedWarningTest, NamesACutOffFloorSectionNotTheTopsOfBoxes) {
 struct WallFootCase {
   double voxel;
   double wall_step;  // m between the wall's scan columns
+  bool face_test = true;
 };
 
-void PrintTo(const WallFootCase& c, std::ostream* out) { *out << c.voxel * 1e3 << " mm voxels"; }
+void PrintTo(const WallFootCase& c, std::ostream* out) {
+  *out << c.voxel * 1e3 << " mm voxels" << (c.face_test ? "" : ", height test alone");
+}
 
 class ClassifyTest : public ::testing::TestWithParam<WallFootCase> {};
 
@@ -718,6 +721,7 @@ TEST_P(ClassifyTest, WallFootAboveTheFloorIsNotGroundFloorBesideItIs) {
     options.voxel_size = voxel;
     options.normal_radius = options.grow_radius = 10 * voxel;  // as DeriveLengths pairs them
   }
+  if (!GetParam().face_test) options.wall_face_sigmas = 0;
   absl::StatusOr<std::unique_ptr<GroundSegmentation>> segmentation =
       GroundSegmentation::Create(&*survey, options, store.dir.path() + "/scratch");
   ASSERT_TRUE(segmentation.ok()) << segmentation.status();
@@ -740,23 +744,31 @@ TEST_P(ClassifyTest, WallFootAboveTheFloorIsNotGroundFloorBesideItIs) {
                                   return absl::OkStatus();
                                 });
   ASSERT_TRUE(classified.ok()) << classified;
-  // All the floor is ground, in the wall's voxels too.
+  // All the floor is ground, in the wall's voxels too, up to 1 mm from the wall's face (its
+  // range noise across the face, 0.7 mm at 1σ, halved: 0.4 mm).
   EXPECT_EQ(floor_ground, floor_points);
-  // 3 mm up the wall is beyond the floor's noise along a 45° ray (σ_z 0.7 mm): in a ground
-  // voxel, but not ground. 1 mm up is within it, and taken for floor.
+  // 3 mm up the wall is beyond the floor's noise along a 45° ray (σ_z 0.7 mm, 2.5σ with the
+  // plane's own error 2.2 mm): in a ground voxel, but not ground. 1 mm up is within it: taken
+  // for floor by the height alone, for the wall's by its place on the face.
   EXPECT_EQ(wall[3][PointVerdict::kWallFoot], wall_columns);
-  EXPECT_EQ(wall[1][PointVerdict::kGround], wall_columns);
+  if (GetParam().face_test) {
+    EXPECT_EQ(wall[1][PointVerdict::kWallFoot], wall_columns);
+  } else {
+    EXPECT_EQ(wall[1][PointVerdict::kGround], wall_columns);
+  }
   for (const auto& [mm, verdicts] : wall) {
-    if (mm >= 3) {
+    if (mm >= 3 || GetParam().face_test) {
       EXPECT_EQ(verdicts.count(PointVerdict::kGround), 0u) << mm << " mm";
     }
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(Voxels, ClassifyTest,
-                         ::testing::Values(WallFootCase{0.005, 0.002}, WallFootCase{0.02, 0.02}),
+                         ::testing::Values(WallFootCase{0.005, 0.002}, WallFootCase{0.02, 0.02},
+                                           WallFootCase{0.005, 0.002, false}),
                          [](const ::testing::TestParamInfo<WallFootCase>& info) {
-                           return absl::StrCat(std::lround(info.param.voxel * 1e3), "mm");
+                           return absl::StrCat(std::lround(info.param.voxel * 1e3), "mm",
+                                               info.param.face_test ? "" : "_height_only");
                          });
 
 }  // namespace
