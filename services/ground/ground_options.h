@@ -72,9 +72,10 @@ struct GroundOptions {
   // side), a point off the face by less than wall_face_sigmas × √(wall_foot_tolerance² +
   // σ_h²), σ_h its range noise projected on the horizontal, is the face's lowest millimetres.
   // The floor beside a face is nearly as dense there as the face's foot, so the band is
-  // narrow: on the matrix's 2.5 mrad row 0.5σ kept out 830 of the risers' points for 510 floor
-  // points, 1σ 1350 for 1120. 0: the height test alone.
-  double wall_face_sigmas = 0.5;
+  // narrow: on the matrix's 2.5 mrad row (2080 risers' points taken for floor, 590 floor
+  // points lost by the height test alone) 0.5σ kept out 1100 of those points for 523 more
+  // floor points, 0.7σ 1391 for 739, 0.85σ 1548 for 906. 0: the height test alone.
+  double wall_face_sigmas = 0.7;
   double wall_foot_floor_radius = 0.025;
   // The scanner's range noise, 1σ = range_noise + range_noise_per_m × range (a datasheet's
   // "1 mm + 10 ppm"): along a steep ray it is height noise, along a grazing one barely any.

@@ -745,7 +745,7 @@ TEST_P(ClassifyTest, WallFootAboveTheFloorIsNotGroundFloorBesideItIs) {
                                 });
   ASSERT_TRUE(classified.ok()) << classified;
   // All the floor is ground, in the wall's voxels too, up to 1 mm from the wall's face (its
-  // range noise across the face, 0.7 mm at 1σ, halved: 0.4 mm).
+  // range noise across the face, 0.7 mm at 1σ, × 0.7 with the plane's own error: 0.6 mm).
   EXPECT_EQ(floor_ground, floor_points);
   // 3 mm up the wall is beyond the floor's noise along a 45° ray (σ_z 0.7 mm, 2.5σ with the
   // plane's own error 2.2 mm): in a ground voxel, but not ground. 1 mm up is within it: taken
