@@ -30,7 +30,7 @@ add_executable(integration_tests
   integration/survey_jobs.cc
 )
 target_link_libraries(integration_tests PRIVATE scanforge_rpc scanforge_proto scanforge_util
-  GTest::gtest_main)
+  scanforge_formats GTest::gtest_main)
 target_compile_definitions(integration_tests PRIVATE
   SCANFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   SCANFORGE_CLI_BIN="$<TARGET_FILE:scanforge>"

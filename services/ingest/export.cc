@@ -37,7 +37,7 @@ void Classify(const PointMask& mask, uint32_t scan, PointBlock& block) {
 }  // namespace
 
 absl::StatusOr<uint64_t> ExportSurvey(const SurveyReader& survey, PointWriter& writer,
-                                      const std::function<void(double fraction)>& progress,
+                                      const std::function<absl::Status(double fraction)>& progress,
                                       const ExportOptions& options) {
   const uint64_t total = std::max<uint64_t>(1, survey.record().point_count());
   uint64_t written = 0;
@@ -71,7 +71,7 @@ absl::StatusOr<uint64_t> ExportSurvey(const SurveyReader& survey, PointWriter& w
         local.z[i] = p.z();
       }
       written += local.size();
-      progress(static_cast<double>(written) / total);
+      if (absl::Status s = progress(static_cast<double>(written) / total); !s.ok()) return s;
       return writer.Write(local);
     });
     if (!status.ok()) return status;

@@ -27,8 +27,10 @@ struct ExportOptions {
 // Writes a stored survey, scan by scan with its pose and origin, through `writer` (E57 and PTX
 // keep the scans; single-cloud formats merge them in the world frame): the points `survey`
 // yields, which by default leaves out the cleaned and moving ones. Returns the points written.
+// `progress` hears the fraction done after each block; an error from it stops the export with
+// that error (a job cancelled).
 absl::StatusOr<uint64_t> ExportSurvey(const SurveyReader& survey, PointWriter& writer,
-                                      const std::function<void(double fraction)>& progress,
+                                      const std::function<absl::Status(double fraction)>& progress,
                                       const ExportOptions& options = {});
 
 }  // namespace scanforge

@@ -3,13 +3,21 @@
 // a region relative to the floor is refused until the survey has a ground result, then drawn on
 // that result's floor.
 
+#include <google/protobuf/util/json_util.h>
+
+#include <fstream>
+#include <map>
+
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
+#include "common/formats/registry.h"
 #include "gtest/gtest.h"
+#include "scanforge/v1/export.pb.h"
 #include "scanforge/v1/ground.pb.h"
 #include "scanforge/v1/survey_edit.grpc.pb.h"
 #include "tests/integration/cluster.h"
 #include "tests/integration/survey_jobs.h"
+#include "tests/testing/temp_dir.h"
 
 namespace scanforge {
 namespace {
@@ -134,6 +142,111 @@ TEST(CleaningIntegrationTest, CleanListUndoThroughTheGateway) {
   status = Edits(cluster, Cluster::kViewer)
                ->ListCleanings(cluster.Context(Cluster::kViewer).get(), list, &listed);
   EXPECT_EQ(status.error_code(), grpc::StatusCode::NOT_FOUND);
+}
+
+v1::Job RunExport(Cluster& cluster, const v1::ExportParams& params) {
+  v1::SubmitJobRequest request;
+  request.set_kind("export");
+  request.mutable_params()->PackFrom(params);
+  request.set_queue_unserved(true);
+  v1::SubmitJobResponse response;
+  const grpc::Status submitted =
+      cluster.Jobs()->Submit(cluster.Context().get(), request, &response);
+  if (!submitted.ok()) {
+    v1::Job refused;
+    refused.set_state(v1::FAILED);
+    refused.set_error(submitted.error_message());
+    return refused;
+  }
+  return cluster.WaitFor(response.job().id(), IsDone, absl::Seconds(120));
+}
+
+std::string ResultBlob(const v1::Job& job, const std::string& name) {
+  for (const v1::ResultRef& result : job.results()) {
+    if (result.name() == name) return result.blob_id();
+  }
+  ADD_FAILURE() << job.id() << " has no result " << name;
+  return "";
+}
+
+// Points of a downloaded point-cloud file, by class (0 where the format has none).
+std::map<int, uint64_t> PointsByClass(const std::string& bytes, const std::string& name) {
+  TempDir dir;
+  const std::string path = dir.path() + "/" + name;
+  std::ofstream(path, std::ios::binary) << bytes;
+  std::map<int, uint64_t> classes;
+  absl::StatusOr<std::unique_ptr<PointReader>> reader = OpenPointReader(path);
+  EXPECT_TRUE(reader.ok()) << reader.status();
+  if (!reader.ok()) return classes;
+  while (true) {
+    absl::StatusOr<std::optional<ScanInfo>> scan = (*reader)->NextScan();
+    EXPECT_TRUE(scan.ok()) << scan.status();
+    if (!scan.ok() || !scan->has_value()) return classes;
+    PointBlock block;
+    for (absl::StatusOr<size_t> n = (*reader)->Read(1 << 16, &block); n.ok() && *n > 0;
+         n = (*reader)->Read(1 << 16, &block)) {
+      for (size_t i = 0; i < *n; ++i) {
+        ++classes[block.has(kFieldClassification) ? block.classification[i] : 0];
+      }
+    }
+  }
+}
+
+// The thesis's third deliverable through the gateway: the cleaned cloud as a job's result, in
+// E57 without the cleaned points, or in LAS with them classified 7.
+TEST(CleaningIntegrationTest, TheCleanedCloudIsAJobResult) {
+  Cluster cluster;
+  cluster.StartGateway();
+  cluster.StartWorker("w", {"--services=ingest"}, SCANFORGE_WORKER_BIN);
+  const v1::Job ingest = IngestSimulatedHall(cluster);
+  ASSERT_EQ(ingest.state(), v1::SUCCEEDED) << ingest.error();
+  const v1::IngestReport ingested = Report(cluster, ingest);
+  v1::CleanRegionRequest request = Square(ingested.survey_id(), 4, 4, 2);
+  request.set_z_max(1.0);
+  v1::CleanRegionResponse cleaned;
+  grpc::Status status =
+      Edits(cluster, Cluster::kOperator)
+          ->CleanRegion(cluster.Context(Cluster::kOperator).get(), request, &cleaned);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  const uint64_t removed = cleaned.count().points_changed();
+  ASSERT_GT(removed, 100u);
+
+  v1::ExportParams params;
+  params.set_survey_id(ingested.survey_id());
+  const v1::Job exported = RunExport(cluster, params);
+  ASSERT_EQ(exported.state(), v1::SUCCEEDED) << exported.error();
+  v1::ExportReport report;
+  const std::string json = cluster.Download(ResultBlob(exported, "export.json"));
+  ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(json, &report).ok()) << json;
+  EXPECT_EQ(report.file(), "cleaned.e57");
+  EXPECT_EQ(report.points_left_out(), removed);
+  EXPECT_EQ(report.points_written(), ingested.point_count() - removed);
+  const std::map<int, uint64_t> e57 =
+      PointsByClass(cluster.Download(ResultBlob(exported, "cleaned.e57")), "cleaned.e57");
+  uint64_t in_e57 = 0;
+  for (const auto& [c, n] : e57) in_e57 += n;
+  EXPECT_EQ(in_e57, ingested.point_count() - removed);
+
+  params.set_classify(true);
+  const v1::Job classified = RunExport(cluster, params);
+  ASSERT_EQ(classified.state(), v1::SUCCEEDED) << classified.error();
+  const std::map<int, uint64_t> las =
+      PointsByClass(cluster.Download(ResultBlob(classified, "classified.las")), "classified.las");
+  uint64_t in_las = 0;
+  for (const auto& [c, n] : las) in_las += n;
+  EXPECT_EQ(in_las, ingested.point_count());
+  EXPECT_EQ(las.count(7) ? las.at(7) : 0, removed);
+
+  // Classes need LAS; an unknown survey is named.
+  params.set_format("e57");
+  const v1::Job refused = RunExport(cluster, params);
+  EXPECT_EQ(refused.state(), v1::FAILED);
+  EXPECT_TRUE(absl::StrContains(refused.error(), "classify")) << refused.error();
+  v1::ExportParams unknown;
+  unknown.set_survey_id("no-such-survey");
+  const v1::Job missing = RunExport(cluster, unknown);
+  EXPECT_EQ(missing.state(), v1::FAILED);
+  EXPECT_TRUE(absl::StrContains(missing.error(), "no-such-survey")) << missing.error();
 }
 
 }  // namespace

@@ -62,6 +62,7 @@ int RunExportCommand(int argc, char** argv) {
                    [tty](double fraction) {
                      if (tty)
                        std::fprintf(stderr, "%s%s", kClearLine, ProgressBar(fraction, 30).c_str());
+                     return absl::OkStatus();
                    },
                    {.classify_exclusions = classify});
   if (tty) std::fprintf(stderr, "\n");

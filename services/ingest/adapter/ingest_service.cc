@@ -9,6 +9,7 @@
 #include "common/util/json.h"
 #include "common/util/scoped_directory.h"
 #include "scanforge/v1/ingest.pb.h"
+#include "services/ingest/adapter/export_job.h"
 #include "services/ingest/adapter/ingest_command.h"
 #include "services/ingest/adapter/local_ingest.h"
 #include "services/ingest/ingest.h"
@@ -92,11 +93,14 @@ absl::Status CheckIngestParams(const google::protobuf::Message& params) {
 ServiceDefinition IngestService() {
   return {
       .name = "ingest",
-      .summary = "point-cloud files (E57, PTX, LAS, PLY, PCD, XYZ) into a tiled survey",
+      .summary =
+          "point-cloud files (E57, PTX, LAS, PLY, PCD, XYZ) into a tiled survey, and back "
+          "out as the cleaned cloud",
       .kinds = {{.kind = "ingest",
                  .params = v1::IngestParams::descriptor(),
                  .run = RunIngest,
-                 .check_params = CheckIngestParams}},
+                 .check_params = CheckIngestParams},
+                ExportJobKind()},
       .command = ServiceCommand{.name = "ingest",
                                 .summary = "read point-cloud files into a tiled survey (offline)",
                                 .run = RunIngestCommand}};
