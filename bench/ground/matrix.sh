@@ -28,6 +28,8 @@ rows=(
   "mixed_steps   --step_mrad=5 --spacing=6 --station_steps_mrad=2.5,10"
   "high_bay      --step_mrad=5 --spacing=6 --layout=high_bay --hall=24x16"
   "production    --step_mrad=5 --spacing=6 --layout=production --hall=24x16"
+  "high_bay_2.5  --step_mrad=2.5 --spacing=6 --layout=high_bay --hall=24x16"
+  "production_2.5 --step_mrad=2.5 --spacing=6 --layout=production --hall=24x16"
 )
 
 printf "%-13s | %-34s | %-34s\n" row "ours: P / R / F1, s" "PMF approximate, best cell: P / R / F1, s"
