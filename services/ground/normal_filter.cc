@@ -79,9 +79,19 @@ Moments SphereMoments(const TileWindow& window, double x, double y, float z, dou
 
 enum class Fit { kNone, kLevel, kSteep };
 
+// The least spread across (1σ) of a neighbourhood that spans a plane, as a fraction of the voxel
+// (which follows the point spacing): the candidates are voxel centroids, and a row of them that
+// spreads across by less than a quarter of a voxel is one scan ring through the voxels, spread
+// only by its points' noise.
+constexpr double kMinSpreadOfVoxel = 0.25;
+
 // The plane through the neighbourhood by PCA; kNone when the points span no plane (too few, or
-// along one scan line far from the station).
-Fit FitPlane(const Moments& m, int min_neighbours, double min_cos) {
+// along one scan line far from the station). A scan line is a plane's worth of points only in
+// its jitter: its range noise spreads it a few millimetres across, which the ratio of the axes
+// alone lets pass beside a line of a few centimetres, and a plane through that jitter tilts
+// with the height noise over millimetres. So the points must also spread across by at least
+// `min_spread` (m, 1σ).
+Fit FitPlane(const Moments& m, int min_neighbours, double min_cos, double min_spread) {
   if (m.n < min_neighbours) return Fit::kNone;
   const double n = m.n, mx = m.sx / n, my = m.sy / n, mz = m.sz / n;
   // In double from here: the covariance subtracts nearly equal terms.
@@ -92,7 +102,9 @@ Fit FitPlane(const Moments& m, int min_neighbours, double min_cos) {
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
   solver.computeDirect(covariance);
   const Eigen::Vector3d& lambda = solver.eigenvalues();  // ascending
-  if (!(lambda(1) > 1e-3 * lambda(2) && lambda(2) > 0)) return Fit::kNone;
+  if (!(lambda(1) > 1e-3 * lambda(2) && lambda(1) >= min_spread * min_spread && lambda(2) > 0)) {
+    return Fit::kNone;
+  }
   return std::abs(solver.eigenvectors().col(0).z()) >= min_cos ? Fit::kLevel : Fit::kSteep;
 }
 
@@ -107,14 +119,15 @@ NormalFilterCounts FilterNormals(const TileWindow& window, const NormalFilterOpt
   const double level_cos = slopes ? std::cos(options.level_angle_rad) : min_cos;
   const float max_rise = static_cast<float>(std::tan(options.max_angle_rad));
   const float margin = static_cast<float>(options.crease_margin);
+  const double min_spread = kMinSpreadOfVoxel * tile.layout.voxel_size;
   NormalFilterCounts counts;
   for (uint32_t i = 0; i < tile.size(); ++i) {
     const double x = tile.WorldX(i), y = tile.WorldY(i);
     const Moments all = SphereMoments(window, x, y, tile.z[i], options.radius);
-    Fit fit = FitPlane(all, options.min_neighbours, level_cos);
+    Fit fit = FitPlane(all, options.min_neighbours, level_cos, min_spread);
     bool is_sloped = false;
     if (fit == Fit::kSteep && slopes) {
-      fit = FitPlane(all, options.min_neighbours, min_cos);
+      fit = FitPlane(all, options.min_neighbours, min_cos, min_spread);
       is_sloped = fit == Fit::kLevel;
     }
     if (fit == Fit::kSteep) {
@@ -129,7 +142,7 @@ NormalFilterCounts FilterNormals(const TileWindow& window, const NormalFilterOpt
       // low wall's) or lie about it (a wall's row of points), it is steep.
       const Moments level =
           SphereMoments(window, x, y, tile.z[i], options.radius, max_rise, margin);
-      const Fit refit = FitPlane(level, options.min_neighbours, min_cos);
+      const Fit refit = FitPlane(level, options.min_neighbours, min_cos, min_spread);
       if (refit == Fit::kLevel) {
         fit = Fit::kLevel;
         ++counts.creases;

@@ -71,6 +71,17 @@ INSTANTIATE_TEST_SUITE_P(
                s.scanner.outlier_fraction = 1e-4;
                s.scanner.range_noise = 0.002;
              }},
+        // Like the first survey: 8 mrad stations 10 m apart in a 30 x 20 m hall, a
+        // 2 mm + 10 ppm scanner, mixed pixels, outliers, tilt. Its far floor is single scan
+        // rings whose range noise spreads them 2 mm across (NormalFilterTest.AJitteredScanRing).
+        Cell{"8mrad_noisy", 30, 20, 8, 10, 0.995,
+             [](simulate::SurveyOptions& s) {
+               s.scanner.range_noise = 0.002;
+               s.scanner.range_noise_per_m = 1e-5;
+               s.scanner.mixed_pixel_fraction = 0.5;
+               s.scanner.outlier_fraction = 1e-4;
+               s.scanner.max_tilt_deg = 0.02;
+             }},
         // The simulator's own floor: 2 % sections, a 3 cm drain with 20 % flanks (not floor at
         // s = 0.15), and a 15 % ramp with a station at its foot, whose ring of band returns lies
         // partly on the ramp (services/ground/README.md, Ramps). The grid's error is a pallet

@@ -383,6 +383,34 @@ TEST(NormalFilterTest, SparseFloorBesideAWallIsLeftToTheGrowATopsEdgeIsNot) {
   EXPECT_GT(tops_edge, 100);
 }
 
+// One scan ring of a sparse survey's far floor: points 4 cm apart along it, scattered 2 mm
+// across by the range noise and 0.8 mm in height with them (a grazing ray's noise is mostly
+// along it). A plane through that jitter leans 22°; the ring spans no plane, and is left to the
+// grow rather than dropped as steep.
+TEST(NormalFilterTest, AJitteredScanRingHasNoNormal) {
+  TempDir dir;
+  auto cache = *CandidateCache::Create(dir.path() + "/scratch", 64 << 20, 2);
+  CandidateLayout layout{{0, 0}, 10, 0.025, 0.05};
+  VoxelDownsampler downsampler(layout);
+  int k = 0;
+  for (double y = 4.0125; y < 6; y += 0.04, ++k) {
+    const double across = (k % 3 == 0 ? 1 : k % 3 == 1 ? -1 : 0) * 0.002;
+    downsampler.Add(4.0125 + across, y, 0.0125 + 0.4 * across);
+  }
+  ASSERT_TRUE(cache->Put(std::move(downsampler).Build()).ok());
+  NormalFilterOptions options;
+  options.radius = 0.1;
+  options.max_angle_rad = std::atan(5 * 0.02);
+  absl::StatusOr<TileWindow> window = TileWindow::Load(*cache, {0, 0});
+  ASSERT_TRUE(window.ok());
+  const CandidateTile& tile = window->center();
+  TileBits keep(tile.size()), sloped(tile.size());
+  const NormalFilterCounts counts = FilterNormals(*window, options, keep, sloped);
+  EXPECT_EQ(counts.dropped, 0u);
+  EXPECT_EQ(counts.without_normal, tile.size());
+  for (uint32_t i = 0; i < tile.size(); ++i) EXPECT_TRUE(keep.Test(i)) << tile.WorldY(i);
+}
+
 TEST(RegionGrowTest, GrowsAcrossTileBordersAndStopsAtSteps) {
   TempDir dir;
   auto cache = *CandidateCache::Create(dir.path() + "/scratch", 64 << 20, 2);
