@@ -11,6 +11,9 @@ filter="${2:-all}"
 bin="$build/bench/ground/pmf_compare"
 PMF_CELLS="${PMF_CELLS:-0.1 0.25 0.5 1}"
 
+# The surveys from an independent simulator: a 2 mm + 10 ppm scanner, mixed pixels on
+# half the edge rays, outliers, tilt (the noisy_* rows, sized like end_to_end.sh's).
+NOISY="--range_noise_mm=2 --range_noise_ppm=10 --mixed_pixels=0.5 --outliers=0.0001 --tilt_deg=0.02"
 rows=(
   "1.2mrad       --step_mrad=1.2"
   "2.5mrad       --step_mrad=2.5"
@@ -30,6 +33,10 @@ rows=(
   "production    --step_mrad=5 --spacing=6 --layout=production --hall=24x16"
   "high_bay_2.5  --step_mrad=2.5 --spacing=6 --layout=high_bay --hall=24x16"
   "production_2.5 --step_mrad=2.5 --spacing=6 --layout=production --hall=24x16"
+  "noisy_8mrad   --step_mrad=8 --hall=30x20 --spacing=10 $NOISY"
+  "noisy_10mrad  --step_mrad=10 --hall=40x20 --spacing=8 --registration_mm=1 --registration_deg=0.002 $NOISY"
+  "noisy_12mrad  --step_mrad=12 --hall=40x30 --spacing=7 $NOISY"
+  "noisy_15mrad  --step_mrad=15 --hall=50x30 --spacing=6 --registration_mm=1 --registration_deg=0.002 $NOISY"
 )
 
 printf "%-13s | %-34s | %-34s\n" row "ours: P / R / F1, s" "PMF approximate, best cell: P / R / F1, s"
