@@ -75,7 +75,9 @@ class SubgridVoxels {
   // with the same plane marked already (a scan's rays converge on its origin, so near it they
   // all run through the same voxels). `seen` belongs to one thread and one batch of rays, so
   // where a ray stops does not depend on the other threads: the grid is the same on every run.
-  // Null traces the whole segment.
+  // Null traces the whole segment, and skips each brick whose every voxel is traversed already:
+  // the ray has nothing to write there, and bits are only set, so the grid is the one of tracing
+  // every voxel of every ray, whatever order they are traced in.
   void Trace(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, int saturated_run,
              class SeenPlane* seen);
 
@@ -90,6 +92,32 @@ class SubgridVoxels {
       word.fetch_or(Bit(local), std::memory_order_relaxed);
     }
   }
+  // Set(kTraversed, local), and the brick's mark once that was its last unmarked voxel. Another
+  // thread completing the brick at the same moment may leave the mark unset, which costs only
+  // the skips (the grid is the same).
+  void Traverse(uint32_t local) {
+    std::atomic_ref<uint64_t> word(bits_[Word(kTraversed, local)]);
+    if ((word.load(std::memory_order_relaxed) & Bit(local)) != 0) return;
+    word.fetch_or(Bit(local), std::memory_order_relaxed);
+    if (word.load(std::memory_order_relaxed) != ~uint64_t{0}) return;
+    const size_t first = Word(kTraversed, local & ~kBrickVoxelMask);
+    for (size_t w = 0; w < kBrickWords; ++w) {
+      if (std::atomic_ref<const uint64_t>(bits_[first + 2 * w]).load(std::memory_order_relaxed) !=
+          ~uint64_t{0}) {
+        return;
+      }
+    }
+    std::atomic_ref<uint64_t>(marked_bricks_[local >> (kBrickVoxelShift + 6)])
+        .fetch_or(BrickBit(local), std::memory_order_relaxed);
+  }
+  static uint64_t BrickBit(uint32_t local) {
+    return uint64_t{1} << (local >> kBrickVoxelShift & 63);
+  }
+  bool BrickMarked(uint32_t local) const {
+    return (std::atomic_ref<const uint64_t>(marked_bricks_[local >> (kBrickVoxelShift + 6)])
+                .load(std::memory_order_relaxed) &
+            BrickBit(local)) != 0;
+  }
   bool Get(size_t state, uint32_t local) const {
     return (std::atomic_ref<const uint64_t>(bits_[Word(state, local)])
                 .load(std::memory_order_relaxed) &
@@ -98,12 +126,27 @@ class SubgridVoxels {
 
   static constexpr int kBrickShift = 3;  // Local's bricks: 8 voxels a side
   static constexpr int kBrickMask = (1 << kBrickShift) - 1;
+  static constexpr int kBrickVoxelShift = 3 * kBrickShift;
+  static constexpr uint32_t kBrickVoxelMask = (uint32_t{1} << kBrickVoxelShift) - 1;
+  static constexpr size_t kBrickWords = size_t{1} << (kBrickVoxelShift - 6);
+
+  // The DDA's state between two steps (Trace).
+  struct Walk {
+    int v[3], step[3];
+    double next[3], delta[3];
+    double t1;
+  };
+  template <bool kSkipMarked>
+  void Run(const Walk& walk, bool skip, int saturated_run, SeenPlane* seen);
 
   friend class SeenPlane;
   double size_;
   int col0_, row0_, cols_, rows_, levels_;
   uint32_t brick_cols_, brick_levels_;
   std::vector<uint64_t> bits_;  // per 64 voxels: the full word, then the traversed one
+  // A bit per brick, set once its every voxel is traversed, for the traces without a seen plane:
+  // a few KiB that stay in the cache, so that a ray skips a brick without loading its lines.
+  std::vector<uint64_t> marked_bricks_;
 };
 
 // One thread's marks for a batch of rays (SubgridVoxels::Trace), cleared between batches in time
@@ -166,25 +209,99 @@ inline void SubgridVoxels::Trace(const Eigen::Vector3f& origin, const Eigen::Vec
     }
   }
   // The DDA runs away from `end`, so only its first voxel can be the one `end` lies in.
-  bool skip = v[0] == static_cast<int>(std::floor(e[0])) &&
-              v[1] == static_cast<int>(std::floor(e[1])) &&
-              v[2] == static_cast<int>(std::floor(e[2]));
+  const bool skip = v[0] == static_cast<int>(std::floor(e[0])) &&
+                    v[1] == static_cast<int>(std::floor(e[1])) &&
+                    v[2] == static_cast<int>(std::floor(e[2]));
+  const Walk walk = {.v = {v[0], v[1], v[2]},
+                     .step = {step[0], step[1], step[2]},
+                     .next = {next[0], next[1], next[2]},
+                     .delta = {delta[0], delta[1], delta[2]},
+                     .t1 = t1};
+  if (seen == nullptr) {
+    Run<true>(walk, skip, saturated_run, seen);
+  } else {
+    Run<false>(walk, skip, saturated_run, seen);
+  }
+}
+
+template <bool kSkipMarked>
+inline __attribute__((always_inline)) void SubgridVoxels::Run(const Walk& walk, bool skip,
+                                                              int saturated_run, SeenPlane* seen) {
   // In registers from here: the step's axis and position no longer wait on stores to an array.
-  int vx = v[0], vy = v[1], vz = v[2];
-  const int sx = step[0], sy = step[1], sz = step[2];
-  double nx = next[0], ny = next[1], nz = next[2];
-  const double dx = delta[0], dy = delta[1], dz = delta[2];
+  int vx = walk.v[0], vy = walk.v[1], vz = walk.v[2];
+  const int sx = walk.step[0], sy = walk.step[1], sz = walk.step[2];
+  double nx = walk.next[0], ny = walk.next[1], nz = walk.next[2];
+  const double dx = walk.delta[0], dy = walk.delta[1], dz = walk.delta[2];
+  const double t1 = walk.t1;
   int run = 0;  // voxels in a row that the batch's other rays had marked already
   while (true) {
+    const uint32_t local = Local(vx, vy, vz);
+    if constexpr (kSkipMarked) {
+      if (BrickMarked(local)) {
+        // To the first voxel past the brick, in the very state the steps one by one would leave
+        // the DDA in: each axis's crossings are the same sums, the steps take them in increasing
+        // order, and a tie goes to z, then y, then x.
+        constexpr int kSide = 1 << kBrickShift;
+        auto crossings = [](int v, int s, int dim) {
+          const int lo = v & ~kBrickMask;
+          return s > 0 ? std::min(lo + kSide, dim) - v : v - lo + 1;
+        };
+        // xs[m]: the value of the (m+1)-th x crossing from here; likewise y and z.
+        double xs[kSide + 1], ys[kSide + 1], zs[kSide + 1];
+        xs[0] = nx;
+        ys[0] = ny;
+        zs[0] = nz;
+        for (int m = 1; m <= kSide; ++m) {
+          xs[m] = xs[m - 1] + dx;
+          ys[m] = ys[m - 1] + dy;
+          zs[m] = zs[m - 1] + dz;
+        }
+        const int kx = crossings(vx, sx, cols_), ky = crossings(vy, sy, rows_),
+                  kz = crossings(vz, sz, levels_);
+        const double ex = xs[kx - 1], ey = ys[ky - 1], ez = zs[kz - 1];
+        // How many crossings of an axis come before `exit`; `ties` if those equal to it do.
+        auto before = [](const double* crossing, double exit, bool ties) {
+          int count = 0;
+          for (int m = 0; m < kSide; ++m) {
+            count += ties ? crossing[m] <= exit : crossing[m] < exit;
+          }
+          return count;
+        };
+        if (ex < ey && ex < ez) {
+          if (ex >= t1) return;
+          const int my = before(ys, ex, true), mz = before(zs, ex, true);
+          vx += kx * sx, vy += my * sy, vz += mz * sz;
+          nx = xs[kx], ny = ys[my], nz = zs[mz];
+          if (static_cast<unsigned>(vx) >= static_cast<unsigned>(cols_)) return;
+        } else if (!(ex < ey) && ey < ez) {
+          if (ey >= t1) return;
+          const int mx = before(xs, ey, false), mz = before(zs, ey, true);
+          vx += mx * sx, vy += ky * sy, vz += mz * sz;
+          nx = xs[mx], ny = ys[ky], nz = zs[mz];
+          if (static_cast<unsigned>(vy) >= static_cast<unsigned>(rows_)) return;
+        } else {
+          if (ez >= t1) return;
+          const int mx = before(xs, ez, false), my = before(ys, ez, false);
+          vx += mx * sx, vy += my * sy, vz += kz * sz;
+          nx = xs[mx], ny = ys[my], nz = zs[kz];
+          if (static_cast<unsigned>(vz) >= static_cast<unsigned>(levels_)) return;
+        }
+        skip = false;
+        continue;
+      }
+    }
     if (!skip) {
-      const uint32_t local = Local(vx, vy, vz);
-      Set(kTraversed, local);
-      if (full(local) || seen == nullptr || !seen->TestAndSet(local)) {
-        run = 0;
-      } else if (++run >= saturated_run) {
-        // Towards its origin a scan's rays converge: once a ray runs through voxels its
-        // neighbours have all marked already, the rest of its way is marked too.
-        return;
+      if constexpr (kSkipMarked) {
+        Traverse(local);
+      } else {
+        Set(kTraversed, local);
+        if (full(local) || !seen->TestAndSet(local)) {
+          run = 0;
+        } else if (++run >= saturated_run) {
+          // Towards its origin a scan's rays converge: once a ray runs through voxels its
+          // neighbours have all marked already, the rest of its way is marked too.
+          return;
+        }
       }
     }
     skip = false;

@@ -2,7 +2,7 @@ add_executable(floorplan_quality_test floorplan_quality_test.cc)
 target_link_libraries(floorplan_quality_test PRIVATE scanforge_floorplan_quality GTest::gtest_main)
 gtest_discover_tests(floorplan_quality_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-add_executable(floorplan_test fast_atan2_test.cc polyline_test.cc)
+add_executable(floorplan_test fast_atan2_test.cc polyline_test.cc subgrid_voxels_test.cc)
 target_link_libraries(floorplan_test PRIVATE scanforge_floorplan GTest::gtest_main)
 gtest_discover_tests(floorplan_test DISCOVERY_TIMEOUT 60)
 
