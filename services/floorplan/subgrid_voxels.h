@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "Eigen/Core"
@@ -109,6 +110,22 @@ class SubgridVoxels {
     }
     std::atomic_ref<uint64_t>(marked_bricks_[local >> (kBrickVoxelShift + 6)])
         .fetch_or(BrickBit(local), std::memory_order_relaxed);
+    MarkSuper(local >> kBrickVoxelShift);
+  }
+  // Marks the cube of bricks that `brick` lies in once its every brick is marked.
+  void MarkSuper(uint32_t brick);
+  uint32_t SuperIndex(int li, int lj, int k) const {
+    return (static_cast<uint32_t>(lj >> kSuperShift) * super_cols_ +
+            static_cast<uint32_t>(li >> kSuperShift)) *
+               super_levels_ +
+           static_cast<uint32_t>(k >> kSuperShift);
+  }
+  bool SuperMarked(int li, int lj, int k) const {
+    const uint32_t super = SuperIndex(li, lj, k);
+    return (std::atomic_ref<const uint64_t>(marked_supers_[super >> 6])
+                    .load(std::memory_order_relaxed) >>
+                (super & 63) &
+            1) != 0;
   }
   static uint64_t BrickBit(uint32_t local) {
     return uint64_t{1} << (local >> kBrickVoxelShift & 63);
@@ -129,6 +146,7 @@ class SubgridVoxels {
   static constexpr int kBrickVoxelShift = 3 * kBrickShift;
   static constexpr uint32_t kBrickVoxelMask = (uint32_t{1} << kBrickVoxelShift) - 1;
   static constexpr size_t kBrickWords = size_t{1} << (kBrickVoxelShift - 6);
+  static constexpr int kSuperShift = 5;  // cubes of 4 × 4 × 4 bricks, marked as one
 
   // The DDA's state between two steps (Trace).
   struct Walk {
@@ -147,6 +165,8 @@ class SubgridVoxels {
   // A bit per brick, set once its every voxel is traversed, for the traces without a seen plane:
   // a few KiB that stay in the cache, so that a ray skips a brick without loading its lines.
   std::vector<uint64_t> marked_bricks_;
+  uint32_t super_cols_, super_levels_;
+  std::vector<uint64_t> marked_supers_;  // likewise, a bit per cube of 4 × 4 × 4 bricks
 };
 
 // One thread's marks for a batch of rays (SubgridVoxels::Trace), cleared between batches in time
@@ -238,53 +258,60 @@ inline __attribute__((always_inline)) void SubgridVoxels::Run(const Walk& walk, 
     const uint32_t local = Local(vx, vy, vz);
     if constexpr (kSkipMarked) {
       if (BrickMarked(local)) {
-        // To the first voxel past the brick, in the very state the steps one by one would leave
-        // the DDA in: each axis's crossings are the same sums, the steps take them in increasing
-        // order, and a tie goes to z, then y, then x.
-        constexpr int kSide = 1 << kBrickShift;
-        auto crossings = [](int v, int s, int dim) {
-          const int lo = v & ~kBrickMask;
-          return s > 0 ? std::min(lo + kSide, dim) - v : v - lo + 1;
-        };
-        // xs[m]: the value of the (m+1)-th x crossing from here; likewise y and z.
-        double xs[kSide + 1], ys[kSide + 1], zs[kSide + 1];
-        xs[0] = nx;
-        ys[0] = ny;
-        zs[0] = nz;
-        for (int m = 1; m <= kSide; ++m) {
-          xs[m] = xs[m - 1] + dx;
-          ys[m] = ys[m - 1] + dy;
-          zs[m] = zs[m - 1] + dz;
-        }
-        const int kx = crossings(vx, sx, cols_), ky = crossings(vy, sy, rows_),
-                  kz = crossings(vz, sz, levels_);
-        const double ex = xs[kx - 1], ey = ys[ky - 1], ez = zs[kz - 1];
-        // How many crossings of an axis come before `exit`; `ties` if those equal to it do.
-        auto before = [](const double* crossing, double exit, bool ties) {
-          int count = 0;
-          for (int m = 0; m < kSide; ++m) {
-            count += ties ? crossing[m] <= exit : crossing[m] < exit;
+        // To the first voxel past the marked cube of 2^shift voxels a side around this one
+        // (clipped to the sub-grid), in the very state the steps one by one would leave the DDA
+        // in: each axis's crossings are the same sums, the steps take them in increasing order,
+        // and a tie goes to z, then y, then x. False once the ray ends inside or leaves.
+        auto leave = [&](auto shift) __attribute__((always_inline)) {
+          constexpr int kSide = 1 << decltype(shift)::value;
+          auto crossings = [](int v, int s, int dim) {
+            const int lo = v & -kSide;
+            return s > 0 ? std::min(lo + kSide, dim) - v : v - lo + 1;
+          };
+          // xs[m]: the value of the (m+1)-th x crossing from here; likewise y and z.
+          double xs[kSide + 1], ys[kSide + 1], zs[kSide + 1];
+          xs[0] = nx;
+          ys[0] = ny;
+          zs[0] = nz;
+          for (int m = 1; m <= kSide; ++m) {
+            xs[m] = xs[m - 1] + dx;
+            ys[m] = ys[m - 1] + dy;
+            zs[m] = zs[m - 1] + dz;
           }
-          return count;
-        };
-        if (ex < ey && ex < ez) {
-          if (ex >= t1) return;
-          const int my = before(ys, ex, true), mz = before(zs, ex, true);
-          vx += kx * sx, vy += my * sy, vz += mz * sz;
-          nx = xs[kx], ny = ys[my], nz = zs[mz];
-          if (static_cast<unsigned>(vx) >= static_cast<unsigned>(cols_)) return;
-        } else if (!(ex < ey) && ey < ez) {
-          if (ey >= t1) return;
-          const int mx = before(xs, ey, false), mz = before(zs, ey, true);
-          vx += mx * sx, vy += ky * sy, vz += mz * sz;
-          nx = xs[mx], ny = ys[ky], nz = zs[mz];
-          if (static_cast<unsigned>(vy) >= static_cast<unsigned>(rows_)) return;
-        } else {
-          if (ez >= t1) return;
+          const int kx = crossings(vx, sx, cols_), ky = crossings(vy, sy, rows_),
+                    kz = crossings(vz, sz, levels_);
+          const double ex = xs[kx - 1], ey = ys[ky - 1], ez = zs[kz - 1];
+          // How many crossings of an axis come before `exit`; `ties` if those equal to it do.
+          auto before = [](const double* crossing, double exit, bool ties) {
+            int count = 0;
+            for (int m = 0; m < kSide; ++m) {
+              count += ties ? crossing[m] <= exit : crossing[m] < exit;
+            }
+            return count;
+          };
+          if (ex < ey && ex < ez) {
+            if (ex >= t1) return false;
+            const int my = before(ys, ex, true), mz = before(zs, ex, true);
+            vx += kx * sx, vy += my * sy, vz += mz * sz;
+            nx = xs[kx], ny = ys[my], nz = zs[mz];
+            return static_cast<unsigned>(vx) < static_cast<unsigned>(cols_);
+          }
+          if (!(ex < ey) && ey < ez) {
+            if (ey >= t1) return false;
+            const int mx = before(xs, ey, false), mz = before(zs, ey, true);
+            vx += mx * sx, vy += ky * sy, vz += mz * sz;
+            nx = xs[mx], ny = ys[ky], nz = zs[mz];
+            return static_cast<unsigned>(vy) < static_cast<unsigned>(rows_);
+          }
+          if (ez >= t1) return false;
           const int mx = before(xs, ez, false), my = before(ys, ez, false);
           vx += mx * sx, vy += my * sy, vz += kz * sz;
           nx = xs[mx], ny = ys[my], nz = zs[kz];
-          if (static_cast<unsigned>(vz) >= static_cast<unsigned>(levels_)) return;
+          return static_cast<unsigned>(vz) < static_cast<unsigned>(levels_);
+        };
+        if (!(SuperMarked(vx, vy, vz) ? leave(std::integral_constant<int, kSuperShift>())
+                                      : leave(std::integral_constant<int, kBrickShift>()))) {
+          return;
         }
         skip = false;
         continue;

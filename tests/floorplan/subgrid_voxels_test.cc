@@ -15,9 +15,9 @@ struct Segment {
 
 // Every voxel's two bits after tracing `segments` whole: skipping marked bricks (no seen plane)
 // or stepping through every voxel (a seen plane that never saturates).
-std::vector<int> Trace(const VoxelFrame& frame, const std::vector<Segment>& segments,
-                       bool skip_marked) {
-  SubgridVoxels voxels(frame, 3, 5, 37, 29);
+std::vector<int> Trace(const VoxelFrame& frame, int cols, int rows,
+                       const std::vector<Segment>& segments, bool skip_marked) {
+  SubgridVoxels voxels(frame, 3, 5, cols, rows);
   SeenPlane seen(voxels);
   for (const Segment& s : segments) {
     voxels.Trace(s.origin, s.end, INT_MAX, skip_marked ? nullptr : &seen);
@@ -73,8 +73,8 @@ TEST(SubgridVoxelsTest, SkippingMarkedBricksGivesTheGridOfTracingEveryVoxel) {
     segments.push_back({a, a + diagonal * 0.5f});
     segments.push_back({station, {x(random), y(random), z(random)}});
   }
-  const std::vector<int> stepped = Trace(frame, segments, false);
-  const std::vector<int> skipped = Trace(frame, segments, true);
+  const std::vector<int> stepped = Trace(frame, 37, 29, segments, false);
+  const std::vector<int> skipped = Trace(frame, 37, 29, segments, true);
   ASSERT_EQ(stepped.size(), skipped.size());
   size_t traversed = 0, differing = 0;
   for (size_t v = 0; v < stepped.size(); ++v) {
@@ -84,6 +84,34 @@ TEST(SubgridVoxelsTest, SkippingMarkedBricksGivesTheGridOfTracingEveryVoxel) {
   EXPECT_EQ(differing, 0u);
   EXPECT_GT(traversed, stepped.size() / 4);
   EXPECT_LT(traversed, stepped.size() * 9 / 10);  // voxels beyond the marked bricks stay U
+}
+
+// The same with a whole cube of 4 × 4 × 4 bricks marked first (rows of rays along x), which the
+// rays after it cross as one.
+TEST(SubgridVoxelsTest, SkippingMarkedCubesOfBricksGivesTheGridOfTracingEveryVoxel) {
+  const VoxelFrame frame{.size = 0.5, .nx = 76, .ny = 48, .nz = 21};
+  std::vector<Segment> segments;
+  for (int j = 5; j < 37; ++j) {  // the sub-grid's rows 0 to 31, columns 0 to 32
+    for (int k = 0; k < frame.nz; ++k) {
+      segments.push_back({Eigen::Vector3f(35.5f, j + 0.5f, k + 0.5f) * 0.5f,
+                          Eigen::Vector3f(1.5f, j + 0.5f, k + 0.5f) * 0.5f});
+    }
+  }
+  std::mt19937 random(5);
+  std::uniform_real_distribution<float> x(0, 38), y(0, 24), z(0, 10.5);
+  for (int i = 0; i < 300; ++i) {
+    segments.push_back({{x(random), y(random), z(random)}, {x(random), y(random), z(random)}});
+  }
+  const std::vector<int> stepped = Trace(frame, 70, 40, segments, false);
+  const std::vector<int> skipped = Trace(frame, 70, 40, segments, true);
+  ASSERT_EQ(stepped.size(), skipped.size());
+  size_t traversed = 0, differing = 0;
+  for (size_t v = 0; v < stepped.size(); ++v) {
+    traversed += stepped[v] & 1;
+    differing += stepped[v] != skipped[v];
+  }
+  EXPECT_EQ(differing, 0u);
+  EXPECT_LT(traversed, stepped.size() * 9 / 10);
 }
 
 }  // namespace
