@@ -7,7 +7,9 @@
 # its ground computed once; then the plan runs under /usr/bin/time, default and --unknown=empty.
 # 84x56 (95 stations, ~250 M points) needs ~9 GB of free disk.
 # WORK=DIR keeps each hall's ingested survey and ground under DIR/HALL and reuses them on the next
-# run, so two builds are compared on the same survey without simulating it again.
+# run, so two builds are compared on the same survey without simulating it again. PLAN_FLAGS adds
+# flags to both plans (e.g. --saturated_run=-1). The last columns are the grid's F, E and U voxels
+# and the moving points: two builds that should give the same grid are checked on them.
 set -euo pipefail
 
 cli="${1:-build}/tools/cli/scanforge"
@@ -21,8 +23,8 @@ else
   trap 'rm -rf "$work"' EXIT
 fi
 
-printf '%-8s %-10s %6s %12s %7s %8s %8s %8s %8s %9s %8s %9s\n' hall unknown scans points r_v \
-  rays_s trace_s refine_s total_s Mpoints/s cpu_s peak_MiB
+printf '%-8s %-10s %6s %12s %7s %8s %8s %8s %8s %9s %8s %9s %9s %10s %9s %7s\n' hall unknown \
+  scans points r_v rays_s trace_s refine_s total_s Mpoints/s cpu_s peak_MiB F E U moving
 for hall in $halls; do
   dir="$work/$hall"
   if [[ ! -f "$dir/ground.log" ]]; then
@@ -39,7 +41,7 @@ for hall in $halls; do
   survey=$(tail -1 "$dir/ingest.log")
   for unknown in structural empty; do
     /usr/bin/time -v "$cli" floorplan --survey="$survey" --data_dir="$dir/data" \
-      --ground="$dir/ground" --out="$dir/plan-$unknown" --unknown="$unknown" \
+      --ground="$dir/ground" --out="$dir/plan-$unknown" --unknown="$unknown" ${PLAN_FLAGS:-} \
       >"$dir/plan-$unknown.log" 2>"$dir/time-$unknown.log"
     peak_kib=$(sed -n 's/.*Maximum resident set size (kbytes): //p' "$dir/time-$unknown.log")
     # User and system seconds: on a machine shared with other work they say more than the clock.
@@ -52,7 +54,9 @@ cpu_s = float(sys.argv[5])
 phase = {p["name"]: p["seconds"] for p in r["phases"]}
 print(f"{hall:<8} {unknown:<10} {len(r['moving']):>6} {int(r['points']):>12} {r['voxel_size']:>7.3f} "
       f"{phase['rays']:>8.1f} {phase['ray_tracing']:>8.1f} {phase['refinement']:>8.1f} "
-      f"{r['seconds']:>8.1f} {r['points_per_second'] / 1e6:>9.2f} {cpu_s:>8.1f} {peak_kib // 1024:>9}")
+      f"{r['seconds']:>8.1f} {r['points_per_second'] / 1e6:>9.2f} {cpu_s:>8.1f} {peak_kib // 1024:>9} "
+      f"{int(r.get('voxels_full', 0)):>9} {int(r.get('voxels_empty', 0)):>10} "
+      f"{int(r.get('voxels_unknown', 0)):>9} {int(r.get('moving_points', 0)):>7}")
 PY
     rm -rf "$dir/plan-$unknown"
   done
