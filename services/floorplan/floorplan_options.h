@@ -37,7 +37,8 @@ struct FloorplanOptions {
   int range_image_mib = 256;
 
   // A ray stops once it has run through this many voxels in a row that other rays had marked
-  // empty already (SubgridVoxels::Trace); 0 traces every ray to its origin.
+  // empty already (SubgridVoxels::Trace); 0 traces every ray to its origin, jumping across
+  // bricks already all traversed: the exact grid (the stop leaves a few crossed voxels U).
   int saturated_run_voxels = 16;
   int subgrid_voxels = 512;  // sub-grid side in voxels: the ray tracing's unit of memory
   int threads = 2;
