@@ -36,10 +36,12 @@ struct FloorplanOptions {
   // grows where the survey's scans would not fit.
   int range_image_mib = 256;
 
-  // A ray stops once it has run through this many voxels in a row that other rays had marked
-  // empty already (SubgridVoxels::Trace); 0 traces every ray to its origin, jumping across
-  // bricks already all traversed: the exact grid (the stop leaves a few crossed voxels U).
-  int saturated_run_voxels = 16;
+  // 0: every ray is traced to its origin, jumping across bricks (and cubes of bricks) already
+  // all traversed: the exact grid, and on 105 M points two thirds of the tracing time of the
+  // stop below (bench/floorplan/README.md). N > 0: a ray stops once it has run through N voxels
+  // in a row that other rays had marked empty already (SubgridVoxels::Trace), which leaves a few
+  // crossed voxels U (12453 of 148.7 M E voxels there) and cannot jump.
+  int saturated_run_voxels = 0;
   int subgrid_voxels = 512;  // sub-grid side in voxels: the ray tracing's unit of memory
   int threads = 2;
 };

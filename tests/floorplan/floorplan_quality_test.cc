@@ -87,6 +87,8 @@ INSTANTIATE_TEST_SUITE_P(
                       // The same hall surveyed as a surveyor would: the grid layout's four
                       // stations and five more east of the dock and between the pallets and the
                       // north wall, which no station of the grid saw (services/floorplan/README).
+                      // Its key points' max moved between 8.1 and 13.2 mm over runs with whole
+                      // rays (the bar: 3 cm).
                       Cell{"2mrad_covered",
                            16,
                            12,
@@ -95,7 +97,7 @@ INSTANTIATE_TEST_SUITE_P(
                            0.92,
                            0.965,
                            0.006,
-                           0.012,
+                           0.016,
                            0.98,
                            0.80,
                            0.01,
