@@ -27,7 +27,7 @@ namespace {
 constexpr double kRegionCell = 1.0;  // m: the cone set is pruned per square of this size
 constexpr int64_t kMaxGridCells = int64_t{1} << 31;
 // Index cells are the larger of the normal radius and τ over this: halos at least this deep.
-constexpr int kHaloCells = 2;
+constexpr int kHaloCells = 4;
 
 // Index cells are sized for the normal fit and the step most of the floor takes; the halos are
 // as deep as the longest step reaches (a sparse survey's far steps: GrowStepMap), so that one

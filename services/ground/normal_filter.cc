@@ -108,6 +108,18 @@ Fit FitPlane(const Moments& m, int min_neighbours, double min_cos, double min_sp
   return std::abs(solver.eigenvectors().col(0).z()) >= min_cos ? Fit::kLevel : Fit::kSteep;
 }
 
+// Whether the neighbours the level refit left out rise above the point, as a wall's or an
+// object's do above the floor at its foot, rather than lie about it: on a face, the points at the
+// query's height around a corner (a rack upright's, a pallet block's) fit level too, but the face
+// goes on below them as well as above. Their mean height over the point must be at least
+// kRiseOfSpread times their rms height: a face rising from the point gives about 0.85, one
+// through it about 0, an edge of a top (the face falls away) less.
+constexpr float kRiseOfSpread = 0.5f;
+bool RiseAbove(const Moments& all, const Moments& level) {
+  const float n = all.n - level.n, sz = all.sz - level.sz, szz = all.szz - level.szz;
+  return sz > 0 && sz * sz >= kRiseOfSpread * kRiseOfSpread * szz * n;
+}
+
 }  // namespace
 
 NormalFilterCounts FilterNormals(const TileWindow& window, const NormalFilterOptions& options,
@@ -143,7 +155,7 @@ NormalFilterCounts FilterNormals(const TileWindow& window, const NormalFilterOpt
       const Moments level =
           SphereMoments(window, x, y, tile.z[i], options.radius, max_rise, margin);
       const Fit refit = FitPlane(level, options.min_neighbours, min_cos, min_spread);
-      if (refit == Fit::kLevel) {
+      if (refit == Fit::kLevel && RiseAbove(all, level)) {
         fit = Fit::kLevel;
         ++counts.creases;
       } else if (refit == Fit::kNone && all.sz > all.n * margin) {  // relative to the point

@@ -1,10 +1,13 @@
 // Phases 3-5 of the ground segmentation on hand-built geometry: the cone volume (3.6, 3.7), the
 // voxel down-sampling, the normal filter (3.8) and the region grow (3.9, 3.10) across tiles; and
 // the classification of the survey points at a wall's foot.
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <memory>
+#include <optional>
 #include <random>
 #include <thread>
 
@@ -342,11 +345,35 @@ TEST(NormalFilterTest, KeepsLevelDropsSteep) {
   }
 }
 
+// The normal filter (θ_max = atan(5 × 0.02)) over one tile of candidates, alone in its cache.
+struct FilteredTile {
+  std::unique_ptr<CandidateCache> cache;
+  std::optional<TileWindow> window;
+  TileBits keep, sloped;
+  NormalFilterCounts counts;
+  const CandidateTile& tile() const { return window->center(); }
+};
+FilteredTile FilterOneTile(const TempDir& dir, CandidateTile tile, double radius) {
+  FilteredTile out;
+  out.cache = *CandidateCache::Create(dir.path() + "/scratch", 64 << 20, 2);
+  const TileCoord coord = tile.layout.tile;
+  EXPECT_TRUE(out.cache->Put(std::move(tile)).ok());
+  absl::StatusOr<TileWindow> window = TileWindow::Load(*out.cache, coord);
+  EXPECT_TRUE(window.ok()) << window.status();
+  out.window = *std::move(window);
+  out.keep = TileBits(out.tile().size());
+  out.sloped = TileBits(out.tile().size());
+  NormalFilterOptions options;
+  options.radius = radius;
+  options.max_angle_rad = std::atan(5 * 0.02);
+  out.counts = FilterNormals(*out.window, options, out.keep, out.sloped);
+  return out;
+}
+
 // A sparse scan's floor beside a wall: rows of points 30 cm apart (one in a 10 cm sphere), a wall
 // at x = 4.95 whose lowest points are 2 cm up; and a 20 cm high face whose top row ends at 0.5 m.
 TEST(NormalFilterTest, SparseFloorBesideAWallIsLeftToTheGrowATopsEdgeIsNot) {
   TempDir dir;
-  auto cache = *CandidateCache::Create(dir.path() + "/scratch", 64 << 20, 2);
   CandidateLayout layout{{0, 0}, 10, 0.005, 0.025};
   VoxelDownsampler downsampler(layout);
   for (double y = 4.0025; y < 6; y += 0.03) {
@@ -356,15 +383,9 @@ TEST(NormalFilterTest, SparseFloorBesideAWallIsLeftToTheGrowATopsEdgeIsNot) {
     for (double z = 0.0225; z < 1; z += 0.01) downsampler.Add(4.9525, y, z);
     for (double z = 0.3025; z < 0.5; z += 0.01) downsampler.Add(2.0025, y, z);
   }
-  ASSERT_TRUE(cache->Put(std::move(downsampler).Build()).ok());
-  NormalFilterOptions options;
-  options.radius = 0.1;
-  options.max_angle_rad = std::atan(5 * 0.02);
-  absl::StatusOr<TileWindow> window = TileWindow::Load(*cache, {0, 0});
-  ASSERT_TRUE(window.ok());
-  const CandidateTile& tile = window->center();
-  TileBits keep(tile.size()), sloped(tile.size());
-  FilterNormals(*window, options, keep, sloped);
+  const FilteredTile filtered = FilterOneTile(dir, std::move(downsampler).Build(), 0.1);
+  const CandidateTile& tile = filtered.tile();
+  const TileBits& keep = filtered.keep;
   int floor_beside_wall = 0, tops_edge = 0;
   for (uint32_t i = 0; i < tile.size(); ++i) {
     const double x = tile.WorldX(i), y = tile.WorldY(i), z = tile.z[i];
@@ -389,7 +410,6 @@ TEST(NormalFilterTest, SparseFloorBesideAWallIsLeftToTheGrowATopsEdgeIsNot) {
 // grow rather than dropped as steep.
 TEST(NormalFilterTest, AJitteredScanRingHasNoNormal) {
   TempDir dir;
-  auto cache = *CandidateCache::Create(dir.path() + "/scratch", 64 << 20, 2);
   CandidateLayout layout{{0, 0}, 10, 0.025, 0.05};
   VoxelDownsampler downsampler(layout);
   int k = 0;
@@ -397,18 +417,56 @@ TEST(NormalFilterTest, AJitteredScanRingHasNoNormal) {
     const double across = (k % 3 == 0 ? 1 : k % 3 == 1 ? -1 : 0) * 0.002;
     downsampler.Add(4.0125 + across, y, 0.0125 + 0.4 * across);
   }
-  ASSERT_TRUE(cache->Put(std::move(downsampler).Build()).ok());
-  NormalFilterOptions options;
-  options.radius = 0.1;
-  options.max_angle_rad = std::atan(5 * 0.02);
-  absl::StatusOr<TileWindow> window = TileWindow::Load(*cache, {0, 0});
-  ASSERT_TRUE(window.ok());
-  const CandidateTile& tile = window->center();
-  TileBits keep(tile.size()), sloped(tile.size());
-  const NormalFilterCounts counts = FilterNormals(*window, options, keep, sloped);
+  const FilteredTile filtered = FilterOneTile(dir, std::move(downsampler).Build(), 0.1);
+  const CandidateTile& tile = filtered.tile();
+  const TileBits& keep = filtered.keep;
+  const NormalFilterCounts& counts = filtered.counts;
   EXPECT_EQ(counts.dropped, 0u);
   EXPECT_EQ(counts.without_normal, tile.size());
   for (uint32_t i = 0; i < tile.size(); ++i) EXPECT_TRUE(keep.Test(i)) << tile.WorldY(i);
+}
+
+// A 6 cm square rack upright, 1 m tall, on 5 mm-spaced floor. At any height the faces' points
+// around a corner lie level with each other (an L in plan), which fits a level plane once the
+// points above and below are left out; but those rise and fall about the point, where a wall's
+// rise above the floor at its foot. No face point is kept; the floor at the foot is.
+TEST(NormalFilterTest, AnUprightsCornerIsNotACrease) {
+  TempDir dir;
+  CandidateLayout layout{{0, 0}, 10, 0.005, 0.025};
+  VoxelDownsampler downsampler(layout);
+  const double lo = 5, hi = 5.06;
+  auto inside = [&](double x, double y) { return x > lo && x < hi && y > lo && y < hi; };
+  for (double x = 4.7025; x < 5.36; x += 0.005) {
+    for (double y = 4.7025; y < 5.36; y += 0.005) {
+      if (!inside(x, y)) downsampler.Add(x, y, 0.0005);
+    }
+  }
+  for (double z = 0.0025; z < 1; z += 0.005) {
+    for (double t = lo + 0.0025; t < hi; t += 0.005) {
+      downsampler.Add(lo, t, z);
+      downsampler.Add(hi, t, z);
+      downsampler.Add(t, lo, z);
+      downsampler.Add(t, hi, z);
+    }
+  }
+  const FilteredTile filtered = FilterOneTile(dir, std::move(downsampler).Build(), 0.05);
+  const CandidateTile& tile = filtered.tile();
+  const TileBits& keep = filtered.keep;
+  const NormalFilterCounts& counts = filtered.counts;
+  int face_kept = 0, foot = 0, foot_kept = 0;
+  for (uint32_t i = 0; i < tile.size(); ++i) {
+    const double x = tile.WorldX(i), y = tile.WorldY(i), z = tile.z[i];
+    if (z > 0.05 && z < 0.95) {
+      face_kept += keep.Test(i);
+    } else if (z < 0.001 && std::max({lo - x, x - hi, lo - y, y - hi}) < 0.02) {
+      ++foot;
+      foot_kept += keep.Test(i);
+    }
+  }
+  EXPECT_EQ(face_kept, 0);
+  EXPECT_GT(foot, 100);
+  EXPECT_EQ(foot_kept, foot);
+  EXPECT_GT(counts.creases, 0u);
 }
 
 TEST(RegionGrowTest, GrowsAcrossTileBordersAndStopsAtSteps) {
