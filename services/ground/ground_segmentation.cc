@@ -25,6 +25,7 @@ namespace scanforge {
 namespace {
 
 constexpr double kRegionCell = 1.0;  // m: the cone set is pruned per square of this size
+constexpr uint64_t kTrimAfterPoints = uint64_t{1} << 20;
 constexpr int64_t kMaxGridCells = int64_t{1} << 31;
 // Index cells are the larger of the normal radius and τ over this: halos at least this deep.
 constexpr int kHaloCells = 4;
@@ -467,7 +468,10 @@ absl::Status GroundSegmentation::CoarseSegmentation(const GroundMonitor& monitor
       }
       if (absl::Status put = cache_->Put(std::move(tile)); !put.ok()) return put;
     }
-    ReleaseFreeMemory();
+    // A tile's working set grows with its points: hand a large one back before the next, but not
+    // each of a sparse survey's hundreds of small tiles (a trim walks the heap, and the next
+    // tile faults the pages back in).
+    if (seen >= kTrimAfterPoints) ReleaseFreeMemory();
     const size_t done = ++tiles_done;
     Report(monitor, "coarse_segmentation", static_cast<double>(done) / tile_count,
            absl::StrCat(done, "/", tile_count, " tiles"));

@@ -2,6 +2,7 @@
 #define SCANFORGE_SERVICES_GROUND_VOXEL_COLUMNS_H_
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "services/ground/candidate_tile.h"
@@ -13,6 +14,12 @@ namespace scanforge {
 // over the voxels would cost 20-40 bytes each and double as it grows: at the default 5 mm voxel
 // and 10 m tile a head is one column (16 MiB of heads); finer voxels or larger tiles share a head
 // among span × span columns, so that there are never more than 2048 × 2048 heads.
+//
+// The heads come in blocks of kBlockSide² allocated when a voxel first lands in them: a tile
+// holds floor where the scans reach it, and a sparse survey's tiles at the hall's edge hold only
+// the few points that pass a door or an outlier, so a tile costs memory (and the time to fill
+// it) for the area it covers, not for its size (a 50 x 30 m survey at 15 mrad with 1e-4
+// outliers: 189 tiles, of which the hall covers at most 24).
 class VoxelColumns {
  public:
   static constexpr uint32_t kEnd = ~uint32_t{0};
@@ -20,17 +27,28 @@ class VoxelColumns {
   explicit VoxelColumns(const CandidateLayout& layout);
 
   // The chain head of voxel k's column (k from CandidateLayout::IndexOf or Unpack).
-  uint32_t& head(const VoxelIndex& k) { return heads_[Slot(k)]; }
-  uint32_t head(const VoxelIndex& k) const { return heads_[Slot(k)]; }
-
- private:
-  size_t Slot(const VoxelIndex& k) const {
-    return static_cast<size_t>(k.y / span_) * side_ + static_cast<size_t>(k.x / span_);
+  uint32_t& head(const VoxelIndex& k);
+  uint32_t head(const VoxelIndex& k) const {
+    const Slot s = SlotOf(k);
+    const uint32_t* block = blocks_[s.block].get();
+    return block == nullptr ? kEnd : block[s.within];
   }
 
-  int span_;  // voxel columns per head and axis
-  int side_;  // heads per axis
-  std::vector<uint32_t> heads_;
+ private:
+  static constexpr int kBlockBits = 5;  // 32 x 32 heads: 4 KiB
+  static constexpr int kBlockSide = 1 << kBlockBits;
+  struct Slot {
+    size_t block, within;
+  };
+  Slot SlotOf(const VoxelIndex& k) const {
+    const uint32_t hx = static_cast<uint32_t>(k.x / span_), hy = static_cast<uint32_t>(k.y / span_);
+    return {(hy >> kBlockBits) * blocks_per_side_ + (hx >> kBlockBits),
+            ((hy & (kBlockSide - 1)) << kBlockBits) | (hx & (kBlockSide - 1))};
+  }
+
+  int span_;             // voxel columns per head and axis
+  int blocks_per_side_;  // head blocks per axis
+  std::vector<std::unique_ptr<uint32_t[]>> blocks_;
 };
 
 }  // namespace scanforge

@@ -20,7 +20,9 @@ void VoxelDownsampler::Add(double x, double y, double z) {
   }
   if (i == VoxelColumns::kEnd) {
     if ((size_ >> kChunkBits) == chunks_.size()) {
-      chunks_.push_back(std::make_unique<Voxel[]>(size_t{1} << kChunkBits));
+      // Not value-initialised: each record is written whole when its voxel is first hit, and
+      // zeroing 2 MiB for a tile that gets a handful of voxels costs more than the tile.
+      chunks_.emplace_back(new Voxel[size_t{1} << kChunkBits]);
     }
     i = size_++;
     at(i) = Voxel{0, 0, 0, 0, 0, head, low, high};
