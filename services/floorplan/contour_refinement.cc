@@ -36,9 +36,17 @@ std::vector<Polyline> TraceContours(const BinaryImage& image, const GridFrame& f
       if (!occupied(col - 1, row)) cracks[corner(col, row + 1)].push_back({corner(col, row), 3});
     }
   }
+  // Loops are followed from their first corner in raster order, not in the map's order (which
+  // differs from table to table): where pixels touch diagonally the start decides how the
+  // cracks split into loops, and a loop's start is its first vertex, where the simplification
+  // anchors; the same image must give the same polylines on every run.
+  std::vector<int64_t> starts;
+  starts.reserve(cracks.size());
+  for (const auto& [start, outgoing] : cracks) starts.push_back(start);
+  std::sort(starts.begin(), starts.end());
   std::vector<Polyline> lines;
-  for (auto& [start, outgoing] : cracks) {
-    for (Crack& first : outgoing) {
+  for (const int64_t start : starts) {
+    for (Crack& first : cracks[start]) {
       if (first.used) continue;
       // Follow the loop; where two cracks leave a corner (occupied pixels touching diagonally)
       // turn left, which keeps such pixels in one region.

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -164,54 +165,64 @@ absl::Status TraceSubgrid(int index, const RayBuckets& buckets, const HeightGrid
                           ColumnRasters& rasters, DynamicVoxels& dynamic) {
   const SubgridLayout& layout = buckets.layout();
   const VoxelFrame& frame = layout.frame;
-  absl::StatusOr<std::vector<TracedRay>> rays = buckets.Read(index);
-  if (!rays.ok()) return rays.status();
-  // The threads that filed them interleaved; in a fixed order (each scan's rays together, by
-  // where they end) every run traces the same batches, and a batch's rays converge.
-  std::sort(rays->begin(), rays->end(), [](const TracedRay& a, const TracedRay& b) {
-    return std::tie(a.scan, a.z, a.y, a.x) < std::tie(b.scan, b.z, b.y, b.x);
-  });
   SubgridVoxels voxels(frame, layout.col0(index), layout.row0(index), layout.cols(index),
                        layout.rows(index));
   SubgridMotion motion;
-  for (const TracedRay& ray : *rays) {
-    const int i = static_cast<int>(ray.x / frame.size), j = static_cast<int>(ray.y / frame.size),
-              k = static_cast<int>(ray.z / frame.size);
-    if (!voxels.InSubgrid(i, j, k)) continue;
-    const uint32_t local = voxels.Local(i - voxels.col0(), j - voxels.row0(), k);
-    voxels.SetFull(local);
-    if (options.remove_moving) motion.AddPoint(local, ray.scan, {ray.x, ray.y, ray.z});
-  }
-  const size_t chunk = 1 << 14;
-  const size_t chunks = (rays->size() + chunk - 1) / chunk;
-  // A seen plane per thread, taken by a batch and cleared after it.
+  // A seen plane per thread, taken by a chunk of rays and cleared after it.
   absl::Mutex planes_mu;
   std::vector<std::unique_ptr<SeenPlane>> planes;
-  absl::Status traced = ParallelFor(chunks, options.threads, [&](size_t c) {
-    std::unique_ptr<SeenPlane> seen;
-    if (options.saturated_run_voxels > 0) {
-      absl::MutexLock lock(&planes_mu);
-      if (planes.empty()) {
-        seen = std::make_unique<SeenPlane>(voxels);
-      } else {
-        seen = std::move(planes.back());
-        planes.pop_back();
+  auto trace_batch = [&](std::vector<TracedRay>& rays) -> absl::Status {
+    // The threads that filed them interleaved; in a fixed order (each scan's rays together, by
+    // where they end) a chunk's rays converge, and the saturated stop gives the same grid on
+    // every run.
+    std::sort(rays.begin(), rays.end(), [](const TracedRay& a, const TracedRay& b) {
+      return std::tie(a.scan, a.z, a.y, a.x) < std::tie(b.scan, b.z, b.y, b.x);
+    });
+    for (const TracedRay& ray : rays) {
+      const int i = static_cast<int>(ray.x / frame.size), j = static_cast<int>(ray.y / frame.size),
+                k = static_cast<int>(ray.z / frame.size);
+      if (!voxels.InSubgrid(i, j, k)) continue;
+      const uint32_t local = voxels.Local(i - voxels.col0(), j - voxels.row0(), k);
+      voxels.SetFull(local);
+      if (options.remove_moving) motion.AddPoint(local, ray.scan, {ray.x, ray.y, ray.z});
+    }
+    const size_t chunk = 1 << 14;
+    const size_t chunks = (rays.size() + chunk - 1) / chunk;
+    return ParallelFor(chunks, options.threads, [&](size_t c) {
+      std::unique_ptr<SeenPlane> seen;
+      if (options.saturated_run_voxels > 0) {
+        absl::MutexLock lock(&planes_mu);
+        if (planes.empty()) {
+          seen = std::make_unique<SeenPlane>(voxels);
+        } else {
+          seen = std::move(planes.back());
+          planes.pop_back();
+        }
       }
-    }
-    const size_t end = std::min(rays->size(), (c + 1) * chunk);
-    for (size_t r = c * chunk; r < end; ++r) {
-      const TracedRay& ray = (*rays)[r];
-      voxels.Trace(buckets.origins()[ray.scan], {ray.x, ray.y, ray.z}, options.saturated_run_voxels,
-                   seen.get());
-    }
-    if (seen != nullptr) {
-      seen->Clear();
-      absl::MutexLock lock(&planes_mu);
-      planes.push_back(std::move(seen));
-    }
-    return absl::OkStatus();
-  });
-  if (!traced.ok()) return traced;
+      const size_t end = std::min(rays.size(), (c + 1) * chunk);
+      for (size_t r = c * chunk; r < end; ++r) {
+        const TracedRay& ray = rays[r];
+        voxels.Trace(buckets.origins()[ray.scan], {ray.x, ray.y, ray.z},
+                     options.saturated_run_voxels, seen.get());
+      }
+      if (seen != nullptr) {
+        seen->Clear();
+        absl::MutexLock lock(&planes_mu);
+        planes.push_back(std::move(seen));
+      }
+      return absl::OkStatus();
+    });
+  };
+  // Whole rays give the same grid in any order, and full bits are only set, so the rays are
+  // traced a batch at a time (FloorplanOptions::trace_batch_rays). Where a saturated run stops
+  // depends on the order of every ray before it (the file's order is the filing threads'
+  // interleaving), so that mode sorts them all at once.
+  const size_t batch = options.saturated_run_voxels > 0
+                           ? std::numeric_limits<size_t>::max()
+                           : static_cast<size_t>(options.trace_batch_rays);
+  if (absl::Status traced = buckets.ReadBatches(index, batch, trace_batch); !traced.ok()) {
+    return traced;
+  }
   if (options.remove_moving) {
     auto column_of = [&](uint32_t local, int* i, int* j, int* k) {
       voxels.Unpack(local, i, j, k);

@@ -41,6 +41,7 @@ absl::Status ValidateFloorplanOptions(const FloorplanOptions& o) {
   if (o.moving_witnesses < 1) return bad("moving_witnesses", o.moving_witnesses, "below 1");
   if (o.range_image_mib < 16) return bad("range_image_mib", o.range_image_mib, "below 16");
   if (o.saturated_run_voxels < 0) return bad("saturated_run", o.saturated_run_voxels, "below 0");
+  if (o.trace_batch_rays < 1) return bad("trace_batch_rays", o.trace_batch_rays, "below 1");
   if (o.subgrid_voxels < 16 || o.subgrid_voxels > 4096) {
     return bad("subgrid_voxels", o.subgrid_voxels, "not in [16, 4096]");
   }

@@ -43,6 +43,10 @@ struct FloorplanOptions {
   // crossed voxels U (12453 of 148.7 M E voxels there) and cannot jump.
   int saturated_run_voxels = 0;
   int subgrid_voxels = 512;  // sub-grid side in voxels: the ray tracing's unit of memory
+  // Whole rays are read from a sub-grid's spill file and traced this many at a time (16 bytes
+  // each), so the tracing's memory does not grow with the stations that see a sub-grid; the grid
+  // is the same for any batch. The saturated run reads a sub-grid's rays all at once.
+  int trace_batch_rays = 1 << 21;
   int threads = 2;
 };
 

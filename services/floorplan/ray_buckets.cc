@@ -112,19 +112,30 @@ absl::Status RayBuckets::Flush() {
   return absl::OkStatus();
 }
 
-absl::StatusOr<std::vector<TracedRay>> RayBuckets::Read(int index) const {
-  std::vector<TracedRay> rays;
+absl::Status RayBuckets::ReadBatches(
+    int index, size_t batch_rays,
+    absl::FunctionRef<absl::Status(std::vector<TracedRay>&)> visit) const {
   const std::string path = PathOf(index);
   std::error_code error;
   const uintmax_t size = std::filesystem::file_size(path, error);
-  if (error) return rays;  // no ray crosses it
-  rays.resize(size / sizeof(TracedRay));
+  if (error) return absl::OkStatus();  // no ray crosses it
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (file == nullptr) return absl::UnavailableError(absl::StrCat(path, ": cannot open"));
-  const size_t read = std::fread(rays.data(), sizeof(TracedRay), rays.size(), file);
+  const size_t total = size / sizeof(TracedRay);
+  std::vector<TracedRay> rays;
+  absl::Status status;
+  for (size_t done = 0; done < total && status.ok();) {
+    rays.resize(std::min(batch_rays, total - done));
+    if (std::fread(rays.data(), sizeof(TracedRay), rays.size(), file) != rays.size()) {
+      status = absl::DataLossError(
+          absl::StrCat(path, ": short read at byte ", done * sizeof(TracedRay), " of ", size));
+      break;
+    }
+    done += rays.size();
+    status = visit(rays);
+  }
   std::fclose(file);
-  if (read != rays.size()) return absl::DataLossError(absl::StrCat(path, ": short read"));
-  return rays;
+  return status;
 }
 
 }  // namespace scanforge

@@ -7,6 +7,7 @@
 
 #include "Eigen/Core"
 #include "absl/base/thread_annotations.h"
+#include "absl/functional/function_ref.h"
 #include "absl/status/statusor.h"
 #include "absl/synchronization/mutex.h"
 #include "services/floorplan/voxel_frame.h"
@@ -39,8 +40,10 @@ class RayBuckets {
   absl::Status Add(const TracedRay& ray);
   // Writes out what is still buffered; call once every ray is added.
   absl::Status Flush();
-  // The rays that cross sub-grid `index`.
-  absl::StatusOr<std::vector<TracedRay>> Read(int index) const;
+  // Calls visit(rays) with the rays that cross sub-grid `index`, at most `batch_rays` at a time
+  // in the order they were filed (the buffer is visit's to reorder); stops at visit's error.
+  absl::Status ReadBatches(int index, size_t batch_rays,
+                           absl::FunctionRef<absl::Status(std::vector<TracedRay>&)> visit) const;
 
   uint64_t rays() const { return rays_; }
   uint64_t records() const { return records_; }  // rays × sub-grids crossed

@@ -140,6 +140,44 @@ TEST_F(FloorplanBoxTest, APersonInOneScanLeavesNoObstacle) {
       nullptr);
 }
 
+// The rays are traced a batch at a time: any batch gives the same grid, moving points and plan;
+// and the plan is the same on every run (contours were once followed in a hash map's order,
+// which split diagonal touches and anchored the simplification differently from run to run).
+TEST_F(FloorplanBoxTest, OneSurveyGivesOnePlanWhateverTheTracingBatch) {
+  BoxScene scene;
+  AddRoom(scene, kRoom, kRoom, 6);
+  for (const Eigen::Vector2d& s : {Eigen::Vector2d(3, 3), Eigen::Vector2d(9, 9)}) {
+    scene.stations.emplace_back(s.x(), s.y(), 1.8);
+  }
+  scene.transient.emplace_back(
+      1, Eigen::AlignedBox3d(Eigen::Vector3d(5.8, 5.8, 0), Eigen::Vector3d(6.2, 6.2, 1.8)));
+  absl::StatusOr<FloorPlan> whole = Plan(scene, FloorplanOptions());
+  ASSERT_TRUE(whole.ok()) << whole.status();
+  FloorplanOptions batched;
+  batched.trace_batch_rays = 997;
+  absl::StatusOr<FloorPlan> plan = Plan(scene, batched);
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  ASSERT_GT(whole->rays, 100u * 997);
+  EXPECT_EQ(plan->voxels_full, whole->voxels_full);
+  EXPECT_EQ(plan->voxels_empty, whole->voxels_empty);
+  EXPECT_EQ(plan->voxels_unknown, whole->voxels_unknown);
+  EXPECT_GT(whole->moving_points, 100u);
+  EXPECT_EQ(plan->moving_voxels, whole->moving_voxels);
+  EXPECT_EQ(plan->structural.pixels, whole->structural.pixels);
+  ASSERT_EQ(plan->layers.size(), whole->layers.size());
+  for (size_t l = 0; l < whole->layers.size(); ++l) {
+    EXPECT_EQ(plan->layers[l].image.pixels, whole->layers[l].image.pixels) << "image";
+    EXPECT_EQ(plan->layers[l].projected_points, whole->layers[l].projected_points);
+    EXPECT_EQ(plan->layers[l].vertices_refined, whole->layers[l].vertices_refined);
+    ASSERT_EQ(plan->layers[l].polylines.size(), whole->layers[l].polylines.size());
+    for (size_t i = 0; i < whole->layers[l].polylines.size(); ++i) {
+      EXPECT_EQ(plan->layers[l].polylines[i].points, whole->layers[l].polylines[i].points);
+    }
+  }
+  batched.trace_batch_rays = 0;
+  EXPECT_EQ(Plan(scene, batched).status().code(), absl::StatusCode::kInvalidArgument);
+}
+
 TEST_F(FloorplanBoxTest, ScansWithoutOriginsAreRefused) {
   BoxScene scene = OccludedColumn();
   scene.write_origins = false;
