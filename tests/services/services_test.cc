@@ -132,6 +132,7 @@ TEST(ParamDefaultsTest, FloorplanParamsAgreeWithFloorplanOptions) {
     EXPECT_EQ(o->moving_witnesses, thesis.moving_witnesses);
     EXPECT_EQ(o->range_image_mib, thesis.range_image_mib);
     EXPECT_EQ(o->subgrid_voxels, thesis.subgrid_voxels);
+    EXPECT_EQ(o->trace_batch_rays, thesis.trace_batch_rays);
     EXPECT_EQ(o->saturated_run_voxels, thesis.saturated_run_voxels);
     EXPECT_EQ(o->threads, thesis.threads);
   }

@@ -166,6 +166,7 @@ absl::StatusOr<FloorplanJobOptions> FloorplanOptionsFromParams(const v1::Floorpl
                            : p.saturated_run() == -1 ? 0
                                                      : p.saturated_run();
   o.subgrid_voxels = p.subgrid_voxels() != 0 ? p.subgrid_voxels() : o.subgrid_voxels;
+  o.trace_batch_rays = p.trace_batch_rays() != 0 ? p.trace_batch_rays() : o.trace_batch_rays;
   o.threads = p.threads() != 0 ? p.threads() : o.threads;
   if (o.threads > 256) return absl::InvalidArgumentError("threads: 1 to 256");
   if (absl::Status s = ValidateFloorplanOptions(o); !s.ok()) return s;
