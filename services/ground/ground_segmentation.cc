@@ -797,8 +797,10 @@ absl::Status GroundSegmentation::Classify(const GroundMonitor& monitor,
         const std::array<double, 3>& o = origins[scan];
         const double range =
             std::sqrt((x - o[0]) * (x - o[0]) + (y - o[1]) * (y - o[1]) + (z - o[2]) * (z - o[2]));
-        const double sigma_z = (options_.range_noise + options_.range_noise_per_m * range) *
-                               std::abs(z - o[2]) / std::max(range, 1e-6);
+        // The range noise (1σ) per metre of the ray's length, to project on z or the horizontal.
+        const double noise_per_range =
+            (options_.range_noise + options_.range_noise_per_m * range) / std::max(range, 1e-6);
+        const double sigma_z = noise_per_range * std::abs(z - o[2]);
         const double scatter = std::max(sigma_z * sigma_z, static_cast<double>(f.variance));
         const double tolerance2 = options_.wall_foot_tolerance * options_.wall_foot_tolerance;
         if (above > options_.wall_foot_sigmas * std::sqrt(tolerance2 + scatter)) {
@@ -816,8 +818,7 @@ absl::Status GroundSegmentation::Classify(const GroundMonitor& monitor,
         const double along = lx * f.ux + ly * f.uy;
         if (along < f.t0 || along > f.t1) continue;
         const double across = lx * -f.uy + ly * f.ux;
-        const double sigma_h = (options_.range_noise + options_.range_noise_per_m * range) *
-                               std::hypot(x - o[0], y - o[1]) / std::max(range, 1e-6);
+        const double sigma_h = noise_per_range * std::hypot(x - o[0], y - o[1]);
         if (std::abs(across) <
             options_.wall_face_sigmas * std::sqrt(tolerance2 + sigma_h * sigma_h)) {
           verdict[i] = PointVerdict::kWallFoot;

@@ -34,6 +34,25 @@ std::vector<int> Trace(const VoxelFrame& frame, int cols, int rows,
   return states;
 }
 
+// Traces `segments` both ways: how many voxels the stepped grid has traversed, and in how many
+// the two grids differ.
+struct Comparison {
+  size_t voxels = 0, traversed = 0, differing = 0;
+};
+Comparison CompareSkippedWithStepped(const VoxelFrame& frame, int cols, int rows,
+                                     const std::vector<Segment>& segments) {
+  const std::vector<int> stepped = Trace(frame, cols, rows, segments, false);
+  const std::vector<int> skipped = Trace(frame, cols, rows, segments, true);
+  EXPECT_EQ(stepped.size(), skipped.size());
+  Comparison c;
+  c.voxels = stepped.size();
+  for (size_t v = 0; v < stepped.size() && v < skipped.size(); ++v) {
+    c.traversed += stepped[v] & 1;
+    c.differing += stepped[v] != skipped[v];
+  }
+  return c;
+}
+
 // A sub-grid whose sides are no multiple of its bricks': rows of rays along x and along y fill
 // two bands of bricks first, then rays from inside and outside the sub-grid, axis-parallel ones,
 // and ones at 45 degrees through voxel corners (a voxel of 0.5 m: their crossings tie exactly at
@@ -73,17 +92,10 @@ TEST(SubgridVoxelsTest, SkippingMarkedBricksGivesTheGridOfTracingEveryVoxel) {
     segments.push_back({a, a + diagonal * 0.5f});
     segments.push_back({station, {x(random), y(random), z(random)}});
   }
-  const std::vector<int> stepped = Trace(frame, 37, 29, segments, false);
-  const std::vector<int> skipped = Trace(frame, 37, 29, segments, true);
-  ASSERT_EQ(stepped.size(), skipped.size());
-  size_t traversed = 0, differing = 0;
-  for (size_t v = 0; v < stepped.size(); ++v) {
-    traversed += stepped[v] & 1;
-    differing += stepped[v] != skipped[v];
-  }
-  EXPECT_EQ(differing, 0u);
-  EXPECT_GT(traversed, stepped.size() / 4);
-  EXPECT_LT(traversed, stepped.size() * 9 / 10);  // voxels beyond the marked bricks stay U
+  const Comparison c = CompareSkippedWithStepped(frame, 37, 29, segments);
+  EXPECT_EQ(c.differing, 0u);
+  EXPECT_GT(c.traversed, c.voxels / 4);
+  EXPECT_LT(c.traversed, c.voxels * 9 / 10);  // voxels beyond the marked bricks stay U
 }
 
 // The same with a whole cube of 4 × 4 × 4 bricks marked first (rows of rays along x), which the
@@ -102,16 +114,9 @@ TEST(SubgridVoxelsTest, SkippingMarkedCubesOfBricksGivesTheGridOfTracingEveryVox
   for (int i = 0; i < 300; ++i) {
     segments.push_back({{x(random), y(random), z(random)}, {x(random), y(random), z(random)}});
   }
-  const std::vector<int> stepped = Trace(frame, 70, 40, segments, false);
-  const std::vector<int> skipped = Trace(frame, 70, 40, segments, true);
-  ASSERT_EQ(stepped.size(), skipped.size());
-  size_t traversed = 0, differing = 0;
-  for (size_t v = 0; v < stepped.size(); ++v) {
-    traversed += stepped[v] & 1;
-    differing += stepped[v] != skipped[v];
-  }
-  EXPECT_EQ(differing, 0u);
-  EXPECT_LT(traversed, stepped.size() * 9 / 10);
+  const Comparison c = CompareSkippedWithStepped(frame, 70, 40, segments);
+  EXPECT_EQ(c.differing, 0u);
+  EXPECT_LT(c.traversed, c.voxels * 9 / 10);
 }
 
 }  // namespace
